@@ -1,0 +1,31 @@
+# verify/ mirrors the source tree: verify/core/*_test.cpp tests core/, verify/reference/ tests reference/.
+# verify/support/ holds what the tests share (generators of closed meshes, invariants).
+include(GoogleTest)
+
+file(GLOB_RECURSE MESH567_VERIFY_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(mesh567_verify_support STATIC ${MESH567_VERIFY_SUPPORT})
+target_include_directories(mesh567_verify_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(mesh567_verify_support PRIVATE ${MESH567_WARNINGS})
+target_link_libraries(mesh567_verify_support PUBLIC mesh567_core mesh567_reference rapidcheck rapidcheck_gtest
+                                                     GTest::gtest)
+
+# Where the tests find real meshes and the CLI binary; set by the setup script (see README).
+set(MESH567_REAL_MESH_DIR "" CACHE PATH "Folder with CGAL's data/meshes (filled by .ci/install-deps)")
+set(MESH567_SHARED_MESH_DIR "" CACHE PATH "Optional ../shared/meshes, for the thesis models")
+
+file(GLOB_RECURSE MESH567_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(source IN LISTS MESH567_TEST_SOURCES)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_compile_options(${name} PRIVATE ${MESH567_WARNINGS})
+  target_link_libraries(${name} PRIVATE mesh567_verify_support GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    MESH567_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MESH567_REAL_MESH_DIR="${MESH567_REAL_MESH_DIR}"
+    MESH567_SHARED_MESH_DIR="${MESH567_SHARED_MESH_DIR}"
+    MESH567_CLI="$<TARGET_FILE:mesh567>")
+  if(MESH567_SOAK)
+    target_compile_definitions(${name} PRIVATE MESH567_SOAK=1)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endforeach()
