@@ -22,6 +22,10 @@ endif()
 
 # Warnings apply to our own targets only (third-party headers are included as SYSTEM by find_package).
 set(MESH567_WARNINGS -Wall -Wextra -Wshadow -Wconversion -Wsign-conversion -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports a false -Wrestrict on `"literal" + std::string` at -O2 (GCC bug 105651).
+  list(APPEND MESH567_WARNINGS -Wno-restrict)
+endif()
 
 find_package(OpenMesh REQUIRED)
 find_package(CLI11 REQUIRED)

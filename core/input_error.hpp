@@ -28,13 +28,16 @@ class InputError : public std::runtime_error {
 
  private:
   static std::string format(const InputLocation& where, const std::string& message) {
-    std::string text = where.file.empty() ? std::string("<input>") : where.file;
+    // Built with append() rather than operator+: GCC 12 reports a false -Wrestrict on the latter.
+    std::string text;
+    text.append(where.file.empty() ? "<input>" : where.file);
     if (where.line) {
-      text += ":" + std::to_string(*where.line);
+      text.append(":").append(std::to_string(*where.line));
     } else if (where.byte_offset) {
-      text += ": byte " + std::to_string(*where.byte_offset);
+      text.append(": byte ").append(std::to_string(*where.byte_offset));
     }
-    return text + ": " + message;
+    text.append(": ").append(message);
+    return text;
   }
 
   InputLocation where_;

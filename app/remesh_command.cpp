@@ -1,0 +1,148 @@
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "core/input_error.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/read_mesh.hpp"
+#include "core/io/write_mesh.hpp"
+#include "core/mesh_stats.hpp"
+#include "core/remesh_options.hpp"
+#include "core/validate.hpp"
+#include "reference/remesh.hpp"
+
+namespace mesh567::app {
+namespace {
+
+struct RemeshArguments {
+  std::string input;
+  std::string output;
+  std::string implementation = "reference";
+  std::optional<std::size_t> target_faces;
+  bool no_decimate = false;
+  bool no_enhance = false;
+  std::optional<Stage> stop_after;
+  bool weld = false;
+  bool force = false;
+  bool quiet = false;
+  std::string stats_json;
+  RemeshOptions options;
+};
+
+//! Paths name the same file when they resolve to the same existing file, or are equal once made
+//! absolute and normal (the output may not exist yet).
+bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
+  std::error_code error;
+  if (std::filesystem::equivalent(a, b, error)) return true;
+  return std::filesystem::absolute(a).lexically_normal() == std::filesystem::absolute(b).lexically_normal();
+}
+
+void run_remesh(RemeshArguments args) {
+  if (args.implementation == "optimized") {
+    throw CLI::ValidationError("--impl", "the optimized implementation is not available yet; use --impl reference");
+  }
+  if (same_file(args.input, args.output) && !args.force) {
+    throw CLI::ValidationError("-o", "the output " + args.output + " is the input; pass --force to overwrite it");
+  }
+  if (!format_from_extension(args.output) || *format_from_extension(args.output) == MeshFormat::stl) {
+    throw CLI::ValidationError("-o", "the output must end in .obj, .off or .ply: " + args.output);
+  }
+  const auto start = std::chrono::steady_clock::now();
+
+  ReadOptions read_options;
+  read_options.weld = args.weld;
+  ReadReport report = read_mesh(args.input, read_options);
+  const std::size_t dropped = drop_unreferenced_vertices(report.soup);
+  if (dropped > 0) std::cerr << "note: " << args.input << ": " << dropped << " unreferenced vertices dropped\n";
+  const ValidationReport validation = validate(report.soup);
+  if (!validation.valid) {
+    throw InputError({args.input, std::nullopt, std::nullopt}, validation.problems.front());
+  }
+
+  RemeshOptions options = args.options;
+  options.target_faces = args.target_faces;
+  options.decimate = !args.no_decimate;
+  options.enhance = !args.no_enhance;
+  options.stop_after = args.stop_after;
+  if (!args.quiet) {
+    options.on_stage = [](const StageReport& stage) {
+      std::fprintf(stderr, "%-10s %9.3f s  %10zu vertices  %10zu faces\n", stage.name.c_str(), stage.seconds,
+                   stage.vertices, stage.faces);
+    };
+  }
+  const RemeshResult result = reference::remesh(report.soup, options);
+  write_mesh(args.output, result.mesh);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const MeshStats input_stats = compute_stats(report.soup);
+  const MeshStats output_stats = compute_stats(result.mesh);
+  if (!args.stats_json.empty()) {
+    nlohmann::json json;
+    json["input"] = to_json(input_stats);
+    json["output"] = to_json(output_stats);
+    json["stages"] = nlohmann::json::array();
+    for (const StageReport& stage : result.stages) {
+      json["stages"].push_back(
+          {{"name", stage.name}, {"seconds", stage.seconds}, {"vertices", stage.vertices}, {"faces", stage.faces}});
+    }
+    json["stop_reason"] = result.stop_reason;
+    json["subdivided"] = result.subdivided;
+    json["implementation"] = args.implementation;
+    json["seconds"] = seconds;
+    write_file_atomically(args.stats_json, json.dump(2) + "\n");
+  }
+  if (!args.quiet) {
+    std::cout << to_text(output_stats) << "stop reason: " << result.stop_reason << "\n";
+  }
+}
+
+}  // namespace
+
+void add_remesh_command(CLI::App& app) {
+  auto args = std::make_shared<RemeshArguments>();
+  CLI::App* command = app.add_subcommand("remesh", "Convert a closed triangle mesh into a 5-6-7 mesh");
+  command->add_option("IN", args->input, "Input mesh (.obj .off .ply .stl)")->required();
+  command->add_option("-o,--output", args->output, "Output mesh (.obj .off .ply)")->required();
+  command->add_option("--impl", args->implementation, "Implementation")
+      ->check(CLI::IsMember({"reference", "optimized"}))
+      ->capture_default_str();
+  command->add_option("--target-faces", args->target_faces, "Decimation target (default: the input's face count)")
+      ->check(CLI::PositiveNumber);
+  command->add_flag("--no-decimate", args->no_decimate, "Skip decimation (faster, 9x the faces)");
+  command->add_flag("--no-enhance", args->no_enhance, "Skip geometry enhancement");
+  const std::map<std::string, Stage> stages{{"low", Stage::low_valence},
+                                            {"subdivide", Stage::subdivide},
+                                            {"high", Stage::high_valence},
+                                            {"decimate", Stage::decimate}};
+  command->add_option("--stop-after", args->stop_after, "Stop after this stage")
+      ->transform(CLI::CheckedTransformer(stages, CLI::ignore_case));
+  command->add_option("--alpha", args->options.alpha, "High-valence relaxation weight α")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("--flip-flatness", args->options.flip_flatness, "Minimum normal dot product for a flip")
+      ->check(CLI::Range(-1.0, 1.0))
+      ->capture_default_str();
+  command->add_option("--rigidity", args->options.rigidity, "Feature threshold r on face-normal dot products")
+      ->check(CLI::Range(-1.0, 1.0))
+      ->capture_default_str();
+  command->add_option("--smooth-speed", args->options.smooth_speed, "Laplacian step s")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  command->add_option("--iterations", args->options.iterations, "Enhancement iterations")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  command->add_flag("--weld", args->weld, "Merge exactly coincident vertices of indexed formats first");
+  command->add_flag("--force", args->force, "Allow the output to overwrite the input");
+  command->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
+  command->add_option("--stats-json", args->stats_json, "Write statistics of the run as JSON to this file");
+  command->callback([args] { run_remesh(*args); });
+}
+
+}  // namespace mesh567::app

@@ -1,0 +1,53 @@
+#include <iostream>
+#include <string>
+
+#include "app/commands.hpp"
+#include "core/io/read_mesh.hpp"
+#include "core/mesh_stats.hpp"
+#include "core/validate.hpp"
+
+namespace mesh567::app {
+namespace {
+
+struct StatsArguments {
+  std::string input;
+  bool json = false;
+  bool weld = false;
+};
+
+void run_stats(const StatsArguments& args) {
+  ReadOptions read_options;
+  read_options.weld = args.weld;
+  ReadReport report = read_mesh(args.input, read_options);
+  const std::size_t dropped = drop_unreferenced_vertices(report.soup);
+  const MeshStats stats = compute_stats(report.soup);
+  if (args.json) {
+    std::cout << to_json(stats).dump(2) << '\n';
+  } else {
+    std::cout << to_text(stats);
+  }
+  // Notes go to stderr so that --json output stays machine-readable.
+  if (report.polygons_triangulated > 0) {
+    std::cerr << "note: " << args.input << ": " << report.polygons_triangulated << " polygons triangulated\n";
+  }
+  if (report.vertices_merged > 0 || report.faces_dropped > 0) {
+    std::cerr << "note: " << args.input << ": welding merged " << report.vertices_merged << " vertices and dropped "
+              << report.faces_dropped << " collapsed faces\n";
+  }
+  if (dropped > 0) {
+    std::cerr << "note: " << args.input << ": " << dropped << " unreferenced vertices dropped\n";
+  }
+}
+
+}  // namespace
+
+void add_stats_command(CLI::App& app) {
+  auto args = std::make_shared<StatsArguments>();
+  CLI::App* command = app.add_subcommand("stats", "Print a mesh's size, topology, valences, geometry and validity");
+  command->add_option("FILE", args->input, "Mesh to inspect (.obj .off .ply .stl)")->required();
+  command->add_flag("--json", args->json, "Print the statistics as JSON");
+  command->add_flag("--weld", args->weld, "Merge exactly coincident vertices of indexed formats first");
+  command->callback([args] { run_stats(*args); });
+}
+
+}  // namespace mesh567::app

@@ -1,0 +1,61 @@
+#pragma once
+//! The pipeline's options and report, shared by the reference and optimized implementations so that
+//! the command-line tool and the differential tests drive both the same way. Defaults are the paper's.
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/triangle_soup.hpp"
+
+namespace mesh567 {
+
+//! The pipeline's phases, in the order they run (ALGORITHM.md numbers them 1 to 5).
+enum class Stage { low_valence, subdivide, high_valence, decimate, enhance };
+
+//! The command-line name of a stage: low, subdivide, high, decimate, enhance.
+const char* stage_name(Stage stage);
+
+struct StageReport {
+  std::string name;
+  double seconds = 0.0;
+  std::size_t vertices = 0;
+  std::size_t faces = 0;
+};
+
+struct RemeshOptions {
+  //! Decimation target; unset means the input's face count.
+  std::optional<std::size_t> target_faces;
+  bool decimate = true;
+  bool enhance = true;
+  //! Run the pipeline up to and including this stage only.
+  std::optional<Stage> stop_after;
+  //! High-valence removal: weight of a new vertex's own position in its relaxation.
+  double alpha = 50.0;
+  //! Decimation: minimum dot product of unit face normals around a flipped edge.
+  double flip_flatness = 0.9;
+  //! Enhancement: an input vertex is a feature when two of its faces' normals have a dot product below this.
+  double rigidity = 0.15;
+  //! Enhancement: Laplacian step as a fraction of the way to the neighbours' centroid.
+  double smooth_speed = 0.1;
+  //! Enhancement: number of relax-and-project iterations.
+  int iterations = 10;
+  //! Test mode: check every invariant after every mutation (slow).
+  bool check_invariants = false;
+  //! Called after each stage, for progress reports on long runs; may be empty.
+  std::function<void(const StageReport&)> on_stage;
+};
+
+struct RemeshResult {
+  TriangleSoup mesh;
+  std::vector<StageReport> stages;
+  //! Why the pipeline ended where it did: decimation's reason (target_reached, no_flip_possible), or
+  //! decimation_disabled, or stopped_after_<stage>.
+  std::string stop_reason;
+  //! Whether 1-to-9 subdivision ran (it is skipped when no vertex has valence above 7).
+  bool subdivided = false;
+};
+
+}  // namespace mesh567

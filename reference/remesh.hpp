@@ -1,0 +1,14 @@
+#pragma once
+//! The whole reference pipeline (ALGORITHM.md §0): conversion, decimation, enhancement, with a report
+//! per stage. This is the definition the optimized implementation must reproduce exactly.
+
+#include "core/remesh_options.hpp"
+#include "core/triangle_soup.hpp"
+
+namespace mesh567::reference {
+
+//! Remeshes `input` (a soup that validate() accepts; std::invalid_argument otherwise) into a 5-6-7
+//! mesh of the same genus. Deterministic: the same input and options give the same output soup.
+RemeshResult remesh(const TriangleSoup& input, const RemeshOptions& options = {});
+
+}  // namespace mesh567::reference
