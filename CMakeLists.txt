@@ -34,6 +34,9 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(reference)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/optimized/CMakeLists.txt)
+  add_subdirectory(optimized)
+endif()
 add_subdirectory(app)
 
 if(MESH567_BUILD_TESTS)

@@ -30,6 +30,7 @@ struct RemeshArguments {
   bool no_enhance = false;
   std::optional<Stage> stop_after;
   bool weld = false;
+  std::uint64_t max_faces = ReadOptions{}.max_faces;
   bool force = false;
   bool quiet = false;
   std::string stats_json;
@@ -58,6 +59,7 @@ void run_remesh(RemeshArguments args) {
 
   ReadOptions read_options;
   read_options.weld = args.weld;
+  read_options.max_faces = args.max_faces;
   ReadReport report = read_mesh(args.input, read_options);
   const std::size_t dropped = drop_unreferenced_vertices(report.soup);
   if (dropped > 0) std::cerr << "note: " << args.input << ": " << dropped << " unreferenced vertices dropped\n";
@@ -139,6 +141,9 @@ void add_remesh_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   command->add_flag("--weld", args->weld, "Merge exactly coincident vertices of indexed formats first");
+  command->add_option("--max-faces", args->max_faces, "Reject inputs declaring more faces than this")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   command->add_flag("--force", args->force, "Allow the output to overwrite the input");
   command->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
   command->add_option("--stats-json", args->stats_json, "Write statistics of the run as JSON to this file");

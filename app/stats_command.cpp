@@ -13,11 +13,13 @@ struct StatsArguments {
   std::string input;
   bool json = false;
   bool weld = false;
+  std::uint64_t max_faces = ReadOptions{}.max_faces;
 };
 
 void run_stats(const StatsArguments& args) {
   ReadOptions read_options;
   read_options.weld = args.weld;
+  read_options.max_faces = args.max_faces;
   ReadReport report = read_mesh(args.input, read_options);
   const std::size_t dropped = drop_unreferenced_vertices(report.soup);
   const MeshStats stats = compute_stats(report.soup);
@@ -47,6 +49,9 @@ void add_stats_command(CLI::App& app) {
   command->add_option("FILE", args->input, "Mesh to inspect (.obj .off .ply .stl)")->required();
   command->add_flag("--json", args->json, "Print the statistics as JSON");
   command->add_flag("--weld", args->weld, "Merge exactly coincident vertices of indexed formats first");
+  command->add_option("--max-faces", args->max_faces, "Reject inputs declaring more faces than this")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   command->callback([args] { run_stats(*args); });
 }
 

@@ -8,6 +8,9 @@ target_include_directories(mesh567_verify_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(mesh567_verify_support PRIVATE ${MESH567_WARNINGS})
 target_link_libraries(mesh567_verify_support PUBLIC mesh567_core mesh567_reference rapidcheck rapidcheck_gtest
                                                      GTest::gtest)
+if(TARGET mesh567_optimized)
+  target_link_libraries(mesh567_verify_support PUBLIC mesh567_optimized)
+endif()
 
 # Where the tests find real meshes and the CLI binary; set by the setup script (see README).
 set(MESH567_REAL_MESH_DIR "" CACHE PATH "Folder with CGAL's data/meshes (filled by .ci/install-deps)")

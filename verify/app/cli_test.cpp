@@ -1,0 +1,198 @@
+// The command-line contract users script against: subcommands, options, exit codes, JSON keys, error
+// messages, and that a failed run leaves no output file.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("mesh567_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  CommandResult run(const std::string& arguments) const {
+    const fs::path out = dir_ / "stdout.txt";
+    const fs::path err = dir_ / "stderr.txt";
+    const std::string command =
+        std::string(MESH567_CLI) + " " + arguments + " >" + out.string() + " 2>" + err.string();
+    const int status = std::system(command.c_str());
+    CommandResult result;
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = slurp(out);
+    result.err = slurp(err);
+    fs::remove(out);
+    fs::remove(err);
+    return result;
+  }
+
+  fs::path write(const std::string& name, const std::string& contents) const {
+    const fs::path path = dir_ / name;
+    std::ofstream(path, std::ios::binary) << contents;
+    return path;
+  }
+
+  //! Files in the work folder other than the ones the test wrote itself.
+  std::size_t files_in_dir() const {
+    std::size_t n = 0;
+    for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir_)) ++n;
+    return n;
+  }
+
+  fs::path dir_;
+};
+
+const std::string kSample = std::string(MESH567_SOURCE_DIR) + "/app/sample/eight.off";
+
+// Octahedron with one face missing (open): valid syntax, invalid surface.
+//        0
+//      / | \ .
+//     1--2--3   (4 around the equator, 5 at the bottom; face 0-4-1 left out)
+const std::string kOpenOctahedron =
+    "OFF\n6 7 0\n0 0 1\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n0 0 -1\n"
+    "3 0 1 2\n3 0 2 3\n3 0 3 4\n3 5 2 1\n3 5 3 2\n3 5 4 3\n3 5 1 4\n";
+
+TEST_F(CliTest, StatsJsonHasEveryContractKey) {
+  const CommandResult r = run("stats --json " + kSample);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  for (const char* key : {"vertices", "edges", "faces", "components", "euler_characteristic", "genus",
+                          "genus_per_component", "valence", "min_valence", "max_valence", "share_567",
+                          "bbox_diagonal", "area", "volume", "valid", "problems"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_EQ(json["vertices"], 315);
+  EXPECT_EQ(json["faces"], 634);
+  EXPECT_EQ(json["genus"], 2);
+  EXPECT_EQ(json["valid"], true);
+}
+
+TEST_F(CliTest, MalformedInputNamesFileAndLineAndExitsOne) {
+  const fs::path bad = write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
+  const fs::path output = dir_ / "out.obj";
+  const CommandResult r = run("remesh " + bad.string() + " -o " + output.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err.rfind("error: " + bad.string() + ":4: ", 0), 0u) << r.err;
+  EXPECT_FALSE(fs::exists(output));
+  const CommandResult stats = run("stats " + bad.string());
+  EXPECT_EQ(stats.exit_code, 1);
+  EXPECT_EQ(stats.err.rfind("error: " + bad.string() + ":4: ", 0), 0u) << stats.err;
+}
+
+TEST_F(CliTest, OpenMeshIsRejectedByRemeshWithTheEdgeNamed) {
+  const fs::path open = write("open.off", kOpenOctahedron);
+  const fs::path output = dir_ / "out.off";
+  const CommandResult r = run("remesh " + open.string() + " -o " + output.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("error: " + open.string() + ": "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("boundary"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(output));
+  const CommandResult stats = run("stats " + open.string());
+  EXPECT_EQ(stats.exit_code, 0);
+  EXPECT_NE(stats.out.find("valid"), std::string::npos);
+}
+
+TEST_F(CliTest, MissingFileAndDirectoryAreInputErrors) {
+  EXPECT_EQ(run("stats " + (dir_ / "missing.off").string()).exit_code, 1);
+  EXPECT_EQ(run("stats " + dir_.string()).exit_code, 1);
+}
+
+TEST_F(CliTest, UsageErrorsExitTwo) {
+  EXPECT_EQ(run("").exit_code, 2);
+  EXPECT_EQ(run("frobnicate").exit_code, 2);
+  EXPECT_EQ(run("remesh " + kSample).exit_code, 2);  // no -o
+  EXPECT_EQ(run("remesh " + kSample + " -o x.obj --stop-after nowhere").exit_code, 2);
+  EXPECT_EQ(run("remesh " + kSample + " -o " + (dir_ / "x.stl").string()).exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "x.stl"));
+}
+
+TEST_F(CliTest, RemeshWritesA567MeshAndTheStatsJson) {
+  const fs::path output = dir_ / "out.ply";
+  const fs::path stats = dir_ / "stats.json";
+  const CommandResult r = run("remesh " + kSample + " -o " + output.string() + " --stats-json " + stats.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto json = nlohmann::json::parse(slurp(stats));
+  for (const char* key : {"input", "output", "stages", "stop_reason", "seconds"}) EXPECT_TRUE(json.contains(key)) << key;
+  EXPECT_EQ(json["output"]["min_valence"], 5);
+  EXPECT_EQ(json["output"]["max_valence"], 7);
+  EXPECT_EQ(json["output"]["genus"], json["input"]["genus"]);
+  EXPECT_EQ(json["output"]["valid"], true);
+  ASSERT_FALSE(json["stages"].empty());
+  for (const auto& stage : json["stages"]) {
+    for (const char* key : {"name", "seconds", "vertices", "faces"}) EXPECT_TRUE(stage.contains(key)) << key;
+  }
+  const CommandResult reread = run("stats --json " + output.string());
+  ASSERT_EQ(reread.exit_code, 0) << reread.err;
+  EXPECT_EQ(nlohmann::json::parse(reread.out)["faces"], json["output"]["faces"]);
+}
+
+TEST_F(CliTest, StopAfterEndsAtThatStage) {
+  const fs::path stats = dir_ / "stats.json";
+  const CommandResult r = run("remesh " + kSample + " -o " + (dir_ / "o.obj").string() + " --stop-after high --stats-json " +
+                    stats.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto json = nlohmann::json::parse(slurp(stats));
+  EXPECT_EQ(json["stop_reason"], "stopped_after_high");
+  EXPECT_EQ(json["stages"].back()["name"], "high");
+  EXPECT_EQ(json["output"]["min_valence"], 5);
+  EXPECT_EQ(json["output"]["max_valence"], 7);
+}
+
+TEST_F(CliTest, SameInputSameOutputBytes) {
+  const fs::path a = dir_ / "a.off";
+  const fs::path b = dir_ / "b.off";
+  ASSERT_EQ(run("remesh -q " + kSample + " -o " + a.string()).exit_code, 0);
+  ASSERT_EQ(run("remesh -q " + kSample + " -o " + b.string()).exit_code, 0);
+  EXPECT_EQ(slurp(a), slurp(b));
+  EXPECT_FALSE(slurp(a).empty());
+}
+
+TEST_F(CliTest, OptimizedImplementationIsNotYetAvailable) {
+  const fs::path output = dir_ / "o.obj";
+  const CommandResult r = run("remesh --impl optimized " + kSample + " -o " + output.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("optimized"), std::string::npos);
+  EXPECT_FALSE(fs::exists(output));
+}
+
+TEST_F(CliTest, OutputNeverOverwritesTheInputWithoutForce) {
+  const fs::path input = dir_ / "in.off";
+  fs::copy_file(kSample, input);
+  const std::string before = slurp(input);
+  EXPECT_EQ(run("remesh -q " + input.string() + " -o " + input.string()).exit_code, 2);
+  EXPECT_EQ(slurp(input), before);
+  EXPECT_EQ(run("remesh -q --force " + input.string() + " -o " + input.string()).exit_code, 0);
+  EXPECT_NE(slurp(input), before);
+  EXPECT_EQ(files_in_dir(), 1u);  // no temporary file left beside it
+}
+
+}  // namespace
