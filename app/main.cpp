@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   mesh567::app::add_stats_command(app);
   mesh567::app::add_remesh_command(app);
+  mesh567::app::add_compare_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

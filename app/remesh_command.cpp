@@ -14,6 +14,9 @@
 #include "core/io/read_mesh.hpp"
 #include "core/io/write_mesh.hpp"
 #include "core/mesh_stats.hpp"
+#include "core/metrics/surface_distance.hpp"
+#include "core/metrics/triangle_bvh.hpp"
+#include "core/metrics/triangle_quality.hpp"
 #include "core/remesh_options.hpp"
 #include "core/validate.hpp"
 #include "reference/remesh.hpp"
@@ -94,6 +97,9 @@ void run_remesh(RemeshArguments args) {
       json["stages"].push_back(
           {{"name", stage.name}, {"seconds", stage.seconds}, {"vertices", stage.vertices}, {"faces", stage.faces}});
     }
+    // Fidelity is measured only when asked for: on million-face meshes it costs seconds.
+    json["hausdorff"] = metrics::to_json(metrics::surface_distance(report.soup, result.mesh));
+    json["quality"] = metrics::to_json(metrics::triangle_quality(result.mesh, metrics::TriangleBvh(report.soup)));
     json["stop_reason"] = result.stop_reason;
     json["subdivided"] = result.subdivided;
     json["implementation"] = args.implementation;

@@ -141,7 +141,14 @@ TEST_F(CliTest, RemeshWritesA567MeshAndTheStatsJson) {
   const CommandResult r = run("remesh " + kSample + " -o " + output.string() + " --stats-json " + stats.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto json = nlohmann::json::parse(slurp(stats));
-  for (const char* key : {"input", "output", "stages", "stop_reason", "seconds"}) EXPECT_TRUE(json.contains(key)) << key;
+  for (const char* key : {"input", "output", "stages", "stop_reason", "seconds", "hausdorff", "quality"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  for (const char* key : {"forward", "backward", "symmetric", "relative", "rms", "mean"}) {
+    EXPECT_TRUE(json["hausdorff"].contains(key)) << key;
+  }
+  EXPECT_GT(json["hausdorff"]["symmetric"].get<double>(), 0.0);
+  EXPECT_LT(json["hausdorff"]["relative"].get<double>(), 0.05);
   EXPECT_EQ(json["output"]["min_valence"], 5);
   EXPECT_EQ(json["output"]["max_valence"], 7);
   EXPECT_EQ(json["output"]["genus"], json["input"]["genus"]);
@@ -174,6 +181,16 @@ TEST_F(CliTest, SameInputSameOutputBytes) {
   ASSERT_EQ(run("remesh -q " + kSample + " -o " + b.string()).exit_code, 0);
   EXPECT_EQ(slurp(a), slurp(b));
   EXPECT_FALSE(slurp(a).empty());
+}
+
+TEST_F(CliTest, CompareReportsDistanceAndQuality) {
+  const CommandResult same = run("compare --json " + kSample + " " + kSample);
+  ASSERT_EQ(same.exit_code, 0) << same.err;
+  const auto json = nlohmann::json::parse(same.out);
+  EXPECT_LT(json["hausdorff"]["symmetric"].get<double>(), 1e-12);  // sample points are rounded
+  EXPECT_TRUE(json.contains("quality"));
+  EXPECT_EQ(run("compare " + kSample).exit_code, 2);
+  EXPECT_EQ(run("compare " + kSample + " " + (dir_ / "missing.obj").string()).exit_code, 1);
 }
 
 TEST_F(CliTest, OptimizedImplementationIsNotYetAvailable) {
