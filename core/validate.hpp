@@ -1,0 +1,36 @@
+#pragma once
+//! What the pipelines require of their input, checked once at the API entry: a closed, consistently
+//! oriented, simplicial 2-manifold, possibly of several components (each closed).
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/triangle_soup.hpp"
+
+namespace mesh567 {
+
+struct ValidationReport {
+  bool valid = false;
+  //! One line per defect class found, naming the first offending element (face index with its vertex
+  //! indices, edge as a vertex pair, or vertex index) and how many more there are.
+  std::vector<std::string> problems;
+  //! Findings that do not make the mesh invalid (unreferenced vertices).
+  std::vector<std::string> notes;
+};
+
+//! Says whether `soup` is a closed, consistently oriented, simplicial 2-manifold. Detects: empty mesh,
+//! vertex index out of range, NaN or infinite coordinate, a vertex repeated in a face, zero-area face
+//! (exactly zero cross product), duplicate face, two faces on the same three vertices with opposite
+//! orientations, boundary edge (with a hint to weld when exactly coincident positions exist), edge with
+//! more than two faces, edge used twice in the same direction, non-manifold (bow-tie) vertex. Faces with
+//! an out-of-range or repeated index are left out of the later, topological checks.
+//! O(V log V + F log F) time, O(V + F) memory.
+ValidationReport validate(const TriangleSoup& soup);
+
+//! Drops vertices no face references (and their colours), renumbering the rest in their order; returns
+//! how many were dropped. Throws std::out_of_range (leaving the soup unchanged) when a face index is out of
+//! range. O(V + F).
+std::size_t drop_unreferenced_vertices(TriangleSoup& soup);
+
+}  // namespace mesh567
