@@ -1,0 +1,31 @@
+#pragma once
+//! Phase 2 of the pipeline (ALGORITHM.md §2): 1-to-9 planar subdivision, every edge cut in three and
+//! every face in nine, which separates every original vertex from every other by two valence-6 vertices.
+
+#include <cstddef>
+
+#include "reference/openmesh_mesh.hpp"
+
+namespace mesh567::reference {
+
+struct SubdivideOptions {
+  //! Subdivide even when no vertex has valence above 7 (by default the phase is then skipped, since
+  //! the only purpose of the subdivision is to prepare high-valence removal).
+  bool force = false;
+};
+
+struct SubdivideResult {
+  bool ran = false;
+  std::size_t vertices_added = 0;  //!< 2E + F when it ran
+  std::size_t faces_after = 0;
+};
+
+//! Replaces `mesh` by its 1-to-9 subdivision unless it is skipped (ALGORITHM.md §2.1). The original
+//! vertices keep their indices, positions and valences; the 2E edge points and then the F face centres
+//! are appended in the order of §2.2 and all have valence 6. Geometry is unchanged up to the rounding of
+//! the new points' positions. Tombstones left by earlier phases are dropped (face numbering never
+//! matters). Precondition: closed, manifold, oriented, no deleted vertices (std::invalid_argument
+//! otherwise). O(F log F).
+SubdivideResult subdivide_1_to_9(Mesh& mesh, const SubdivideOptions& options = {});
+
+}  // namespace mesh567::reference

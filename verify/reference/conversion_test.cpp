@@ -1,0 +1,181 @@
+// Phases 1–3 together (convert_to_567): on every input — Platonic solids, bipyramids up to apex valence
+// 200, generated closed meshes of genus 0–10, the stress families and CGAL's real meshes — the result is a
+// valid closed mesh with the input's Euler characteristic in which every vertex has valence 5, 6 or 7,
+// and converting twice gives the same soup.
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <random>
+#include <filesystem>
+#include <iostream>
+#include <set>
+
+#include "core/io/read_mesh.hpp"
+#include "core/validate.hpp"
+#include "reference/convert.hpp"
+#include "verify/support/closed_mesh_generators.hpp"
+
+namespace mesh567::reference {
+namespace {
+
+// Property sizes: small by default (the whole suite runs in seconds), the generators' maximum when soaking.
+#ifdef MESH567_SOAK
+constexpr int size(int) { return 100; }
+#else
+constexpr int size(int n) { return n; }
+#endif
+
+std::vector<std::size_t> valence_counts(const TriangleSoup& soup) {
+  std::vector<std::set<VertexIndex>> n(soup.positions.size());
+  for (const Triangle& t : soup.triangles) {
+    for (std::size_t k = 0; k < 3; ++k) n[t[k]].insert(t[(k + 1) % 3]);
+  }
+  std::vector<std::size_t> counts(9, 0);  // counts[8] collects everything above 7
+  for (const auto& s : n) ++counts[std::min<std::size_t>(s.size(), 8)];
+  return counts;
+}
+
+long euler_characteristic(const TriangleSoup& soup) {
+  std::set<std::pair<VertexIndex, VertexIndex>> edges;
+  for (const Triangle& t : soup.triangles) {
+    for (std::size_t k = 0; k < 3; ++k) edges.insert(std::minmax(t[k], t[(k + 1) % 3]));
+  }
+  return static_cast<long>(soup.positions.size()) - static_cast<long>(edges.size()) +
+         static_cast<long>(soup.triangles.size());
+}
+
+// Components by shared vertices; with the Euler characteristic it pins down the genus.
+std::size_t component_count(const TriangleSoup& soup) {
+  std::vector<VertexIndex> parent(soup.positions.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<VertexIndex>(i);
+  const auto root = [&](VertexIndex v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (const Triangle& t : soup.triangles) {
+    parent[root(t[1])] = root(t[0]);
+    parent[root(t[2])] = root(t[0]);
+  }
+  std::set<VertexIndex> roots;
+  for (const Triangle& t : soup.triangles) roots.insert(root(t[0]));
+  return roots.size();
+}
+
+struct Converted {
+  TriangleSoup output;
+  ConversionResult result;
+};
+
+Converted convert(const TriangleSoup& input) {
+  Mesh mesh = to_openmesh(input);
+  Converted c;
+  c.result = convert_to_567(mesh);
+  c.output = to_soup(mesh);
+  return c;
+}
+
+std::string violation(const TriangleSoup& input, const Converted& c) {
+  const ValidationReport report = validate(c.output);
+  if (!report.valid) return "invalid output: " + (report.problems.empty() ? "" : report.problems.front());
+  if (euler_characteristic(c.output) != euler_characteristic(input)) return "Euler characteristic changed";
+  if (component_count(c.output) != component_count(input)) return "component count changed";
+  const auto counts = valence_counts(c.output);
+  const std::size_t outside = c.output.positions.size() - counts[5] - counts[6] - counts[7];
+  if (outside != 0) return std::to_string(outside) + " vertices outside valence 5-7";
+  if (c.result.high_valence.faces_after != c.output.triangles.size()) return "face count not reported";
+  return {};
+}
+
+TEST(Conversion, FixedMeshes) {
+  std::vector<std::pair<std::string, TriangleSoup>> cases{
+      {"tetrahedron", verify::tetrahedron()}, {"octahedron", verify::octahedron()},
+      {"icosahedron", verify::icosahedron()}, {"ellipsoid", verify::ellipsoid(3)},
+      {"torus", verify::torus(7, 3)},          {"pretzel 3", verify::pretzel(3, 1)}};
+  for (int apex : {3, 4, 5, 7, 8, 9, 10, 11, 50, 200}) {
+    cases.emplace_back("bipyramid " + std::to_string(apex), verify::bipyramid(apex));
+  }
+  for (const auto& [name, soup] : cases) {
+    SCOPED_TRACE(name);
+    const Converted c = convert(soup);
+    EXPECT_EQ(violation(soup, c), "");
+  }
+}
+
+RC_GTEST_PROP(Conversion, FiveSixSevenOnClosedMeshesOfAnyGenus, ()) {
+  const TriangleSoup input = *rc::gen::resize(size(30), verify::closed_mesh());
+  RC_ASSERT(violation(input, convert(input)) == "");
+}
+
+RC_GTEST_PROP(Conversion, FiveSixSevenOnStressMeshes, ()) {
+  const TriangleSoup input = *rc::gen::resize(size(30), verify::stress_mesh());
+  RC_ASSERT(violation(input, convert(input)) == "");
+}
+
+RC_GTEST_PROP(Conversion, Deterministic, ()) {
+  const TriangleSoup input = *rc::gen::resize(size(20), verify::any_mesh());
+  RC_ASSERT(convert(input).output == convert(input).output);
+}
+
+// Face order and each face's first corner are the only things OpenMesh numbers differently here; the
+// output must not notice (ALGORITHM.md §0.1).
+RC_GTEST_PROP(Conversion, IndependentOfFaceOrderAndFirstCorner, ()) {
+  const TriangleSoup input = *rc::gen::resize(size(20), verify::any_mesh());
+  TriangleSoup permuted = input;
+  const auto seed = *rc::gen::arbitrary<std::uint64_t>();
+  std::mt19937_64 rng(seed);
+  for (std::size_t i = permuted.triangles.size(); i > 1; --i) {
+    std::swap(permuted.triangles[i - 1], permuted.triangles[static_cast<std::size_t>(rng() % i)]);
+  }
+  for (Triangle& t : permuted.triangles) {
+    std::rotate(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(rng() % 3), t.end());
+  }
+  RC_ASSERT(convert(permuted).output == convert(input).output);
+}
+
+TEST(Conversion, RealMeshes) {
+  const std::filesystem::path dir = MESH567_REAL_MESH_DIR;
+  if (dir.empty() || !std::filesystem::is_directory(dir)) GTEST_SKIP() << "MESH567_REAL_MESH_DIR not set";
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() == ".off") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_FALSE(files.empty());
+  for (const auto& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    TriangleSoup input;
+    try {
+      input = read_mesh(file).soup;
+    } catch (const std::exception& e) {
+      std::cout << file.filename().string() << ": not readable (" << e.what() << "), skipped\n";
+      continue;
+    }
+    drop_unreferenced_vertices(input);
+    const ValidationReport report = validate(input);
+    if (!report.valid) {
+      std::cout << file.filename().string() << ": not a closed manifold (" << report.problems.front()
+                << "), skipped\n";
+      continue;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const Converted c = convert(input);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto in = valence_counts(input);
+    const auto out = valence_counts(c.output);
+    std::cout << file.filename().string() << ": F " << input.triangles.size() << " -> "
+              << c.result.low_valence.faces_after << " (low: " << c.result.low_valence.valence3_replaced << " v3, "
+              << c.result.low_valence.valence4_replaced << " v4) -> " << c.result.subdivide.faces_after
+              << (c.result.subdivide.ran ? "" : " (1-to-9 skipped)") << " -> " << c.result.high_valence.faces_after
+              << " (" << c.result.high_valence.pivots.size() << " pivots); input V3/V4/V>7 " << in[3] << "/" << in[4]
+              << "/" << in[8] << "; output V5/V6/V7 " << out[5] << "/" << out[6] << "/" << out[7] << ", outside "
+              << c.output.positions.size() - out[5] - out[6] - out[7] << "; " << seconds << " s\n";
+    EXPECT_EQ(violation(input, c), "");
+  }
+}
+
+}  // namespace
+}  // namespace mesh567::reference

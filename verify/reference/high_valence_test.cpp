@@ -1,0 +1,216 @@
+// High-valence removal (ALGORITHM.md §3) on subdivided meshes: each vertex of valence h > 7 becomes exactly
+// floor((h − 2) / 3) − 1 new valence-7 vertices plus itself at valence 5, 6 or 7, no ring vertex gains more
+// than one edge, nothing outside the pivots' stars changes, topology and validity are kept, the new
+// vertices have left the pivot's position, and the result is deterministic and a 5-6-7 mesh.
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "core/validate.hpp"
+#include "reference/high_valence.hpp"
+#include "reference/low_valence.hpp"
+#include "reference/subdivide.hpp"
+#include "verify/support/closed_mesh_generators.hpp"
+
+namespace mesh567::reference {
+namespace {
+
+// Property sizes: small by default (the whole suite runs in seconds), the generators' maximum when soaking.
+#ifdef MESH567_SOAK
+constexpr int size(int) { return 100; }
+#else
+constexpr int size(int n) { return n; }
+#endif
+
+std::vector<std::set<VertexIndex>> rings(const TriangleSoup& soup) {
+  std::vector<std::set<VertexIndex>> n(soup.positions.size());
+  for (const Triangle& t : soup.triangles) {
+    for (std::size_t k = 0; k < 3; ++k) n[t[k]].insert(t[(k + 1) % 3]);
+  }
+  return n;
+}
+
+long euler_characteristic(const TriangleSoup& soup) {
+  std::set<std::pair<VertexIndex, VertexIndex>> edges;
+  for (const Triangle& t : soup.triangles) {
+    for (std::size_t k = 0; k < 3; ++k) edges.insert(std::minmax(t[k], t[(k + 1) % 3]));
+  }
+  return static_cast<long>(soup.positions.size()) - static_cast<long>(edges.size()) +
+         static_cast<long>(soup.triangles.size());
+}
+
+// The state phase 3 is specified for: low valences removed, then 1-to-9 subdivided.
+TriangleSoup prepared(const TriangleSoup& input) {
+  Mesh mesh = to_openmesh(input);
+  remove_low_valence(mesh);
+  subdivide_1_to_9(mesh, {.force = true});
+  return to_soup(mesh);
+}
+
+struct Phase3 {
+  TriangleSoup output;
+  HighValenceResult result;
+};
+
+Phase3 run(const TriangleSoup& input) {
+  Mesh mesh = to_openmesh(input);
+  Phase3 r;
+  r.result = remove_high_valence(mesh);
+  r.output = to_soup(mesh);
+  return r;
+}
+
+std::string violation(const TriangleSoup& input, const Phase3& r) {
+  const ValidationReport report = validate(r.output);
+  if (!report.valid) return "invalid output: " + (report.problems.empty() ? "" : report.problems.front());
+  if (euler_characteristic(r.output) != euler_characteristic(input)) return "Euler characteristic changed";
+  const auto before = rings(input);
+  const auto after = rings(r.output);
+  const std::size_t n = input.positions.size();
+  std::set<VertexIndex> pivots;
+  std::size_t added = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (before[i].size() > 7) pivots.insert(static_cast<VertexIndex>(i));
+  }
+  if (r.result.pivots.size() != pivots.size()) return "not every vertex above valence 7 was split";
+  for (const PivotSplit& s : r.result.pivots) {
+    if (!pivots.count(s.pivot) || static_cast<int>(before[s.pivot].size()) != s.input_valence) return "wrong pivot";
+    const int h = s.input_valence;
+    if (static_cast<int>(s.new_vertices.size()) != (h - 2) / 3 - 1) return "not floor((h-2)/3)-1 new vertices";
+    for (VertexIndex u : s.new_vertices) {
+      if (u < n || after[u].size() != 7) return "a new vertex does not have valence 7";
+      if (r.output.positions[u] == input.positions[s.pivot]) return "a new vertex was not relaxed";
+    }
+    if (after[s.pivot].size() < 5 || after[s.pivot].size() > 7) return "a pivot ends outside 5-7";
+    added += s.new_vertices.size();
+  }
+  if (r.output.positions.size() != n + added || r.result.vertices_added != added) return "unaccounted vertices";
+  for (std::size_t i = 0; i < n; ++i) {
+    if (pivots.count(static_cast<VertexIndex>(i))) continue;
+    if (!(r.output.positions[i] == input.positions[i])) return "vertex " + std::to_string(i) + " moved";
+    if (after[i].size() > before[i].size() + 1 || after[i].size() < before[i].size()) {
+      return "vertex " + std::to_string(i) + " went from valence " + std::to_string(before[i].size()) + " to " +
+             std::to_string(after[i].size());
+    }
+  }
+  // Nothing outside the pivots' stars changes: every input face without a pivot survives.
+  const std::set<Triangle> out_faces(r.output.triangles.begin(), r.output.triangles.end());
+  for (const Triangle& t : input.triangles) {
+    const bool in_star = std::any_of(t.begin(), t.end(), [&](VertexIndex v) { return pivots.count(v) > 0; });
+    if (!in_star && !out_faces.count(t)) return "a face outside every pivot's star changed";
+  }
+  if (r.result.faces_after != r.output.triangles.size()) return "faces_after is wrong";
+  return {};
+}
+
+bool is_567(const TriangleSoup& soup) {
+  const auto n = rings(soup);
+  return std::all_of(n.begin(), n.end(), [](const auto& s) { return s.size() >= 5 && s.size() <= 7; });
+}
+
+TEST(HighValence, EveryApexValenceOfASubdividedBipyramid) {
+  //        apex (valence h)
+  //       / | \ .. \        after 1-to-9 each apex is ringed by h valence-6 vertices of its own;
+  //   ring of h vertices    the ring vertices of the bipyramid keep valence 4 → raised to 5 first.
+  //       \ | / .. /
+  //        apex
+  for (int h = 3; h <= 40; ++h) {
+    SCOPED_TRACE(h);
+    const TriangleSoup input = prepared(verify::bipyramid(h));
+    const Phase3 r = run(input);
+    EXPECT_EQ(violation(input, r), "");
+    EXPECT_TRUE(is_567(r.output));
+  }
+}
+
+TEST(HighValence, ApexValence200) {
+  const TriangleSoup input = prepared(verify::bipyramid(200));
+  const Phase3 r = run(input);
+  EXPECT_EQ(violation(input, r), "");
+  EXPECT_TRUE(is_567(r.output));
+  // Phase 1 raised the apices above 200 (each ring vertex's pattern gains one of them).
+  ASSERT_EQ(r.result.pivots.size(), 2u);
+  for (const PivotSplit& s : r.result.pivots) {
+    EXPECT_GE(s.input_valence, 200);
+    EXPECT_EQ(static_cast<int>(s.new_vertices.size()), (s.input_valence - 2) / 3 - 1);
+  }
+}
+
+// ALGORITHM.md §3.4 recomputed from the output's topology: every new vertex starts at its pivot and
+// Jacobi iterations with neighbours summed in ascending index must reproduce the output bit for bit.
+TEST(HighValence, RelaxationFollowsTheStatedFormula) {
+  const TriangleSoup input = prepared(verify::bipyramid(40));
+  const Phase3 r = run(input);
+  const auto n = rings(r.output);
+  ASSERT_FALSE(r.result.pivots.empty());
+  for (const PivotSplit& s : r.result.pivots) {
+    std::map<VertexIndex, Vec3> at;
+    for (VertexIndex u : s.new_vertices) at[u] = input.positions[s.pivot];
+    const auto position = [&](VertexIndex q) { return at.count(q) ? at.at(q) : r.output.positions[q]; };
+    const int iterations = static_cast<int>((s.new_vertices.size() + 1) / 2);
+    for (int it = 0; it < iterations; ++it) {
+      std::map<VertexIndex, Vec3> next;
+      for (VertexIndex u : s.new_vertices) {
+        Vec3 sum = 50.0 * position(u);
+        for (VertexIndex q : n[u]) sum = sum + position(q);  // std::set: ascending
+        next[u] = sum / (50.0 + static_cast<double>(n[u].size()));
+      }
+      at = next;
+    }
+    for (VertexIndex u : s.new_vertices) EXPECT_EQ(r.output.positions[u], at.at(u)) << "new vertex " << u;
+  }
+}
+
+TEST(HighValence, RelaxationRunsAtLeastHalfTheNewVertexCount) {
+  // Asking for fewer iterations than ceil(k / 2) changes nothing (the minimum applies to every pivot);
+  // asking for more than every pivot's minimum moves the new vertices further.
+  const TriangleSoup input = prepared(verify::bipyramid(30));
+  const auto with = [&](int iterations, HighValenceResult* result = nullptr) {
+    Mesh mesh = to_openmesh(input);
+    const HighValenceResult r = remove_high_valence(mesh, {.alpha = 50.0, .relaxation_iterations = iterations});
+    if (result != nullptr) *result = r;
+    return to_soup(mesh);
+  };
+  HighValenceResult r;
+  const TriangleSoup by_default = with(0, &r);
+  ASSERT_FALSE(r.pivots.empty());
+  int smallest = 1 << 20;
+  int largest = 0;
+  for (const PivotSplit& s : r.pivots) {
+    const int minimum = static_cast<int>((s.new_vertices.size() + 1) / 2);
+    smallest = std::min(smallest, minimum);
+    largest = std::max(largest, minimum);
+  }
+  ASSERT_GE(smallest, 2);
+  EXPECT_EQ(with(smallest), by_default);
+  EXPECT_EQ(with(smallest - 1), by_default);
+  EXPECT_NE(with(largest + 1), by_default);
+}
+
+RC_GTEST_PROP(HighValence, TheoremOnPreparedMeshes, ()) {
+  const TriangleSoup input = prepared(*rc::gen::resize(size(25), verify::any_mesh()));
+  const Phase3 r = run(input);
+  RC_TAG(r.result.pivots.empty() ? "no pivot" : "pivots");
+  RC_ASSERT(violation(input, r) == "");
+  RC_ASSERT(is_567(r.output));
+}
+
+RC_GTEST_PROP(HighValence, TheoremOnStressMeshes, ()) {
+  const TriangleSoup input = prepared(*rc::gen::resize(size(25), verify::stress_mesh()));
+  const Phase3 r = run(input);
+  RC_TAG(r.result.pivots.empty() ? "no pivot" : "pivots");
+  RC_ASSERT(violation(input, r) == "");
+  RC_ASSERT(is_567(r.output));
+}
+
+RC_GTEST_PROP(HighValence, Deterministic, ()) {
+  const TriangleSoup input = prepared(*rc::gen::resize(size(20), verify::stress_mesh()));
+  RC_ASSERT(run(input).output == run(input).output);
+}
+
+}  // namespace
+}  // namespace mesh567::reference
