@@ -1,0 +1,25 @@
+#pragma once
+//! Per-face formulas shared by both implementations. Every function takes the face's corners in the
+//! canonical order of ALGORITHM.md (rotated so the smallest vertex index comes first, orientation kept):
+//! the results are then the same bits in every implementation built with -ffp-contract=off.
+
+#include "core/vec3.hpp"
+
+namespace mesh567::numeric {
+
+//! Twice the area vector: cross(p1 - p0, p2 - p0), components in the order of core/vec3.hpp.
+Vec3 area_vector(const Vec3& p0, const Vec3& p1, const Vec3& p2);
+
+//! area_vector / norm(area_vector), or the zero vector when the area vector is zero (a degenerate face
+//! has no direction; callers treat a zero normal as "fails every test").
+Vec3 unit_normal(const Vec3& p0, const Vec3& p1, const Vec3& p2);
+
+//! True when the face is a sliver or worse: |n|^2 <= kDegenerateSine^2 * l^2 * l^2, where n is
+//! area_vector and l is the largest of squared_norm(p1 - p0), squared_norm(p2 - p1), squared_norm(p0 - p2).
+//! |n| / l is about the sine of the smallest angle, so the test does not depend on the mesh's scale.
+bool is_degenerate(const Vec3& p0, const Vec3& p1, const Vec3& p2);
+
+//! The sine bound of is_degenerate.
+inline constexpr double kDegenerateSine = 1e-6;
+
+}  // namespace mesh567::numeric

@@ -1,0 +1,80 @@
+#include "core/numeric/nearest_vertex.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mesh567::numeric {
+
+NearestVertexGrid::NearestVertexGrid(std::vector<Vec3> points) : points_(std::move(points)) {
+  Vec3 lo = points_.front();
+  Vec3 hi = points_.front();
+  for (const Vec3& p : points_) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  origin_ = lo;
+  const double diagonal = norm(hi - lo);
+  const double n = static_cast<double>(points_.size());
+  cell_size_ = diagonal > 0.0 ? diagonal / std::sqrt(n) : 1.0;
+  // 21 bits per axis keep the packed key in 64 bits; the cap only matters for absurdly thin sets.
+  const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  cell_size_ = std::max(cell_size_, extent / static_cast<double>((1 << 20) - 1));
+  cells_per_axis_ = static_cast<std::int64_t>(extent / cell_size_) + 1;
+  sorted_.reserve(points_.size());
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    sorted_.emplace_back(key(cell_of(points_[i])), static_cast<VertexIndex>(i));
+  }
+  std::sort(sorted_.begin(), sorted_.end());
+}
+
+NearestVertexGrid::Cell NearestVertexGrid::cell_of(const Vec3& p) const {
+  const auto axis = [&](double coordinate, double start) {
+    const double c = std::floor((coordinate - start) / cell_size_);
+    return static_cast<std::int64_t>(std::clamp(c, 0.0, static_cast<double>(cells_per_axis_ - 1)));
+  };
+  return {axis(p.x, origin_.x), axis(p.y, origin_.y), axis(p.z, origin_.z)};
+}
+
+std::uint64_t NearestVertexGrid::key(const Cell& c) {
+  return (static_cast<std::uint64_t>(c[0]) << 42) | (static_cast<std::uint64_t>(c[1]) << 21) |
+         static_cast<std::uint64_t>(c[2]);
+}
+
+VertexIndex NearestVertexGrid::nearest(const Vec3& query) const {
+  const Cell centre = cell_of(query);
+  VertexIndex best = std::numeric_limits<VertexIndex>::max();
+  double best_distance2 = std::numeric_limits<double>::infinity();
+  const auto visit = [&](const Cell& c) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (c[i] < 0 || c[i] >= cells_per_axis_) return;
+    }
+    const std::uint64_t k = key(c);
+    auto it = std::lower_bound(sorted_.begin(), sorted_.end(), std::pair<std::uint64_t, VertexIndex>{k, 0});
+    for (; it != sorted_.end() && it->first == k; ++it) {
+      const double distance2 = squared_norm(points_[it->second] - query);
+      if (distance2 < best_distance2 || (distance2 == best_distance2 && it->second < best)) {
+        best = it->second;
+        best_distance2 = distance2;
+      }
+    }
+  };
+  for (std::int64_t ring = 0;; ++ring) {
+    for (std::int64_t dx = -ring; dx <= ring; ++dx) {
+      for (std::int64_t dy = -ring; dy <= ring; ++dy) {
+        const bool on_shell = std::abs(dx) == ring || std::abs(dy) == ring;
+        // Inside the shell only the two z faces belong to this ring.
+        for (std::int64_t dz = -ring; dz <= ring; dz += (on_shell || ring == 0) ? 1 : 2 * ring) {
+          visit({centre[0] + dx, centre[1] + dy, centre[2] + dz});
+        }
+      }
+    }
+    // The query lies in (or is clamped towards) the centre cell, so every point in a cell beyond this
+    // ring is at least ring cell widths away; the small margin absorbs rounding in cell_of.
+    const double reach = (static_cast<double>(ring) - 1e-6) * cell_size_;
+    if (ring > 0 && best_distance2 < reach * reach) return best;
+    if (ring >= cells_per_axis_) return best;
+  }
+}
+
+}  // namespace mesh567::numeric

@@ -1,0 +1,57 @@
+#pragma once
+//! Phase 4 of the pipeline: greedy 5-6-7-preserving decimation by edge collapse, with edge flips that
+//! create new collapsible edges when none is left (ALGORITHM.md, section 4, is the normative text).
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "reference/openmesh_mesh.hpp"
+
+namespace mesh567::reference {
+
+struct DecimateOptions {
+  //! Stop once the mesh has at most this many faces; the pipeline passes its input's face count.
+  //! 0 decimates as far as the rules allow.
+  std::size_t target_faces = 0;
+  //! A flip needs the unit normals of the faces around it to have dot products >= this with both of the
+  //! flipped edge's faces (the paper's 0.9).
+  double flip_flatness = 0.9;
+  //! Weight of the squared edge length added to the quadric error; dimensionless because the unit-normal
+  //! quadric error is a squared distance too, so the order of collapses does not depend on scale.
+  double length_weight = 0.1;
+  //! Vertex i is pinned when i < pinned.size() and pinned[i]: it never moves, it survives every collapse
+  //! it takes part in, and an edge between two pinned vertices never collapses. The pipeline pins the
+  //! input's feature vertices (enhance.hpp) so that geometry enhancement finds them where they were.
+  std::vector<bool> pinned;
+  //! Test mode: after every collapse and flip, check the mesh (validate), every valence in 5..7 and
+  //! every cached edge cost and admissibility against a fresh evaluation; throw std::logic_error on a
+  //! violation. O(E) per operation.
+  bool check_invariants = false;
+};
+
+//! Why decimation stopped.
+inline constexpr const char* kTargetReached = "target_reached";
+inline constexpr const char* kNoFlipPossible = "no_flip_possible";
+
+struct DecimateResult {
+  std::size_t collapses = 0;
+  std::size_t flips = 0;
+  std::size_t flip_passes = 0;
+  std::size_t faces_before = 0;
+  std::size_t faces_after = 0;
+  //! kTargetReached: faces_after <= target_faces. kNoFlipPossible: no collapse is allowed and the last
+  //! flip pass flipped nothing.
+  std::string stop_reason;
+};
+
+//! Decimates a closed 5-6-7 mesh in place, keeping it closed, manifold and 5-6-7 after every collapse
+//! and flip. Vertices are deleted (status flag) but never garbage-collected; a collapse keeps the
+//! smaller-index endpoint (the pinned one if either is pinned) and deletes the other.
+//! Throws std::invalid_argument when the mesh has a boundary or a live vertex of valence outside 5..7, or
+//! when flip_flatness is not finite or length_weight is negative or not finite.
+//! Cost: O(E log E) to build the queue, O(log E) per collapse (a bounded number of edges re-evaluated,
+//! valences being at most 7), O(E log E) per flip pass (the sort; O(1) work per edge).
+DecimateResult decimate(Mesh& mesh, const DecimateOptions& options = {});
+
+}  // namespace mesh567::reference

@@ -1,0 +1,164 @@
+#include "reference/enhance.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "core/numeric/closest_point.hpp"
+#include "core/numeric/face_geometry.hpp"
+#include "core/numeric/nearest_vertex.hpp"
+#include "core/validate.hpp"
+
+namespace mesh567::reference {
+namespace {
+
+using VH = Mesh::VertexHandle;
+
+Triangle canonical(Triangle t) {
+  std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  return t;
+}
+
+Triangle sorted(Triangle t) {
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+//! The input surface seen from its vertices: the incident triangles (canonical corners, in ascending
+//! order of their sorted corner triples) and the neighbours (ascending) of every input vertex.
+struct InputStars {
+  std::vector<std::vector<Triangle>> triangles;
+  std::vector<std::vector<VertexIndex>> neighbours;
+
+  explicit InputStars(const TriangleSoup& soup)
+      : triangles(soup.positions.size()), neighbours(soup.positions.size()) {
+    std::vector<Triangle> faces;
+    for (const Triangle& t : soup.triangles) faces.push_back(canonical(t));
+    std::sort(faces.begin(), faces.end(), [](const Triangle& l, const Triangle& r) { return sorted(l) < sorted(r); });
+    for (const Triangle& t : faces) {
+      for (std::size_t i = 0; i < 3; ++i) {
+        triangles[t[i]].push_back(t);
+        neighbours[t[i]].push_back(t[(i + 1) % 3]);
+        neighbours[t[i]].push_back(t[(i + 2) % 3]);
+      }
+    }
+    for (auto& n : neighbours) {
+      std::sort(n.begin(), n.end());
+      n.erase(std::unique(n.begin(), n.end()), n.end());
+    }
+  }
+};
+
+//! The closest point to q on the triangles of `star`, the earlier triangle on a tie of squared distance.
+Vec3 project(const Vec3& q, const std::vector<Triangle>& star, const std::vector<Vec3>& positions) {
+  Vec3 best{};
+  double best_distance2 = std::numeric_limits<double>::infinity();
+  for (const Triangle& t : star) {
+    const Vec3 c = numeric::closest_point_on_triangle(q, positions[t[0]], positions[t[1]], positions[t[2]]);
+    const double distance2 = squared_norm(q - c);
+    if (distance2 < best_distance2) {
+      best = c;
+      best_distance2 = distance2;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<bool> feature_vertices(const TriangleSoup& input_surface, double rigidity) {
+  std::vector<std::vector<Vec3>> normals(input_surface.positions.size());
+  for (const Triangle& face : input_surface.triangles) {
+    const Triangle t = canonical(face);
+    const Vec3 n = numeric::unit_normal(input_surface.positions[t[0]], input_surface.positions[t[1]],
+                                        input_surface.positions[t[2]]);
+    for (const VertexIndex v : t) normals[v].push_back(n);
+  }
+  std::vector<bool> feature(input_surface.positions.size(), false);
+  for (std::size_t v = 0; v < normals.size(); ++v) {
+    const std::vector<Vec3>& n = normals[v];
+    for (std::size_t i = 0; i < n.size() && !feature[v]; ++i) {
+      for (std::size_t j = i + 1; j < n.size() && !feature[v]; ++j) feature[v] = dot(n[i], n[j]) < rigidity;
+    }
+  }
+  return feature;
+}
+
+EnhanceResult enhance(Mesh& mesh, const TriangleSoup& input_surface, const EnhanceOptions& options) {
+  if (!std::isfinite(options.speed) || !std::isfinite(options.rigidity) || options.iterations < 0) {
+    throw std::invalid_argument("enhance: speed and rigidity must be finite and iterations non-negative");
+  }
+  const ValidationReport report = validate(input_surface);
+  if (!report.valid) throw std::invalid_argument("enhance: input surface: " + report.problems.front());
+  const std::vector<bool> input_feature = feature_vertices(input_surface, options.rigidity);
+  const std::size_t slots = mesh.n_vertices();
+  std::vector<bool> fixed(slots, false);
+  EnhanceResult result;
+  for (const VH v : mesh.vertices()) {
+    const std::size_t i = static_cast<std::size_t>(v.idx());
+    if (i >= input_feature.size() || !input_feature[i]) continue;
+    if (to_vec3(mesh.point(v)) != input_surface.positions[i]) {
+      throw std::invalid_argument("enhance: feature vertex " + std::to_string(i) +
+                                  " is not at its input position (pin features during decimation)");
+    }
+    fixed[i] = true;
+    ++result.fixed_vertices;
+  }
+
+  const InputStars stars(input_surface);
+  std::vector<VertexIndex> correspondence(slots, 0);
+  {
+    // A vertex no input face uses has no triangles to project onto, so it is never a correspondence.
+    std::vector<VertexIndex> referenced;
+    std::vector<Vec3> points;
+    for (std::size_t j = 0; j < input_surface.positions.size(); ++j) {
+      if (stars.triangles[j].empty()) continue;
+      referenced.push_back(static_cast<VertexIndex>(j));
+      points.push_back(input_surface.positions[j]);
+    }
+    const numeric::NearestVertexGrid grid(std::move(points));
+    for (const VH v : mesh.vertices()) {
+      const std::size_t i = static_cast<std::size_t>(v.idx());
+      if (!fixed[i]) correspondence[i] = referenced[grid.nearest(to_vec3(mesh.point(v)))];
+    }
+  }
+
+  std::vector<Vec3> old_positions(slots);
+  std::vector<VertexIndex> ring;
+  for (int iteration = 0; iteration < options.iterations; ++iteration) {
+    for (const VH v : mesh.vertices()) old_positions[static_cast<std::size_t>(v.idx())] = to_vec3(mesh.point(v));
+    for (const VH v : mesh.vertices()) {
+      const std::size_t i = static_cast<std::size_t>(v.idx());
+      if (fixed[i]) continue;
+      ring.clear();
+      for (const VH w : mesh.vv_range(v)) ring.push_back(static_cast<VertexIndex>(w.idx()));
+      std::sort(ring.begin(), ring.end());
+      Vec3 sum{};
+      for (const VertexIndex w : ring) sum = sum + old_positions[w];
+      const Vec3 centroid = sum / static_cast<double>(ring.size());
+      const Vec3& p = old_positions[i];
+      const Vec3 relaxed = p + options.speed * (centroid - p);
+
+      const Vec3 projected = project(relaxed, stars.triangles[correspondence[i]], input_surface.positions);
+      VertexIndex best = correspondence[i];
+      double best_distance2 = squared_norm(input_surface.positions[best] - projected);
+      for (const VertexIndex w : stars.neighbours[correspondence[i]]) {
+        const double distance2 = squared_norm(input_surface.positions[w] - projected);
+        if (distance2 < best_distance2 || (distance2 == best_distance2 && w < best)) {
+          best = w;
+          best_distance2 = distance2;
+        }
+      }
+      correspondence[i] = best;
+      mesh.set_point(v, to_point(projected));
+    }
+    ++result.iterations;
+  }
+  return result;
+}
+
+}  // namespace mesh567::reference

@@ -1,0 +1,44 @@
+#pragma once
+//! Phase 5 of the pipeline: Laplacian relaxation with back-projection onto the input surface, feature
+//! vertices held fixed (ALGORITHM.md, section 5, is the normative text). Connectivity never changes.
+
+#include <cstddef>
+#include <vector>
+
+#include "core/triangle_soup.hpp"
+#include "reference/openmesh_mesh.hpp"
+
+namespace mesh567::reference {
+
+struct EnhanceOptions {
+  //! Each relaxation moves a vertex this fraction of the way to its neighbours' centroid.
+  double speed = 0.1;
+  //! Number of relax-then-project iterations.
+  int iterations = 10;
+  //! An input vertex is a feature when two of its incident faces have unit normals whose dot product
+  //! is below this (the paper's r, usually 0.1 to 0.2).
+  double rigidity = 0.15;
+};
+
+struct EnhanceResult {
+  std::size_t iterations = 0;
+  //! Live pipeline vertices held fixed because they are input feature vertices.
+  std::size_t fixed_vertices = 0;
+};
+
+//! One flag per input vertex: true when two of its incident faces (any two, not only neighbours) have
+//! unit normals (face_geometry.hpp, corners in canonical order) whose dot product is below `rigidity`.
+//! A degenerate incident face has the zero normal, so its dot products are 0. O(sum of valence^2).
+std::vector<bool> feature_vertices(const TriangleSoup& input_surface, double rigidity);
+
+//! Relaxes and back-projects every live vertex of `mesh` onto `input_surface`, except the feature
+//! vertices: pipeline vertex i is one when i < input vertex count and feature_vertices(...)[i]; the
+//! conversion phases keep input vertex i as vertex i at its input position, and decimation keeps it
+//! there when it is pinned (DecimateOptions::pinned). After at least one iteration every live vertex
+//! lies on an input triangle (up to the rounding of the closest-point formula).
+//! Throws std::invalid_argument when the input surface is not valid (validate()), a feature vertex is
+//! not at its input position, or an option is not finite or iterations is negative.
+//! O(V log V) to find the first correspondences, then O(V) per iteration.
+EnhanceResult enhance(Mesh& mesh, const TriangleSoup& input_surface, const EnhanceOptions& options = {});
+
+}  // namespace mesh567::reference
