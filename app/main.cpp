@@ -1,5 +1,6 @@
 // The mesh567 command-line tool: parse options, call the library, report.
 // Exit codes: 0 success, 1 bad input or failed output, 2 usage error.
+#include <csignal>
 #include <exception>
 #include <iostream>
 
@@ -8,6 +9,9 @@
 #include "core/io/write_mesh.hpp"
 
 int main(int argc, char** argv) {
+  // A file-size limit must surface as a write error (EFBIG) that the atomic writer cleans up after, not
+  // as a signal that kills the process with a temporary file left behind.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"mesh567: turn closed triangle meshes of any genus into 5-6-7 meshes"};
   app.require_subcommand(1);
   mesh567::app::add_stats_command(app);

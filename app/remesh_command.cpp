@@ -48,6 +48,16 @@ bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
   return std::filesystem::absolute(a).lexically_normal() == std::filesystem::absolute(b).lexically_normal();
 }
 
+//! Fails before any work when an output's folder is missing or not a folder, so that a long run does not
+//! end in an error that was knowable at the start. (Whether it is writable shows only when writing.)
+void require_writable_folder(const std::filesystem::path& output) {
+  const std::filesystem::path folder = output.parent_path().empty() ? "." : output.parent_path();
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(folder, error);
+  if (!error && !std::filesystem::is_directory(status)) error = std::make_error_code(std::errc::not_a_directory);
+  if (error) throw OutputError("cannot write " + output.string() + ": " + folder.string() + ": " + error.message());
+}
+
 void run_remesh(RemeshArguments args) {
   if (args.implementation == "optimized") {
     throw CLI::ValidationError("--impl", "the optimized implementation is not available yet; use --impl reference");
@@ -58,6 +68,8 @@ void run_remesh(RemeshArguments args) {
   if (!format_from_extension(args.output) || *format_from_extension(args.output) == MeshFormat::stl) {
     throw CLI::ValidationError("-o", "the output must end in .obj, .off or .ply: " + args.output);
   }
+  require_writable_folder(args.output);
+  if (!args.stats_json.empty()) require_writable_folder(args.stats_json);
   const auto start = std::chrono::steady_clock::now();
 
   ReadOptions read_options;
@@ -83,7 +95,6 @@ void run_remesh(RemeshArguments args) {
     };
   }
   const RemeshResult result = reference::remesh(report.soup, options);
-  write_mesh(args.output, result.mesh);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   const MeshStats input_stats = compute_stats(report.soup);
@@ -104,7 +115,14 @@ void run_remesh(RemeshArguments args) {
     json["subdivided"] = result.subdivided;
     json["implementation"] = args.implementation;
     json["seconds"] = seconds;
+    // The statistics go first and the mesh last: a failure on either leaves no new output behind.
     write_file_atomically(args.stats_json, json.dump(2) + "\n");
+  }
+  try {
+    write_mesh(args.output, result.mesh);
+  } catch (...) {
+    if (!args.stats_json.empty()) std::filesystem::remove(args.stats_json);
+    throw;
   }
   if (!args.quiet) {
     std::cout << to_text(output_stats) << "stop reason: " << result.stop_reason << "\n";
