@@ -16,6 +16,15 @@ endif()
 set(MESH567_REAL_MESH_DIR "" CACHE PATH "Folder with CGAL's data/meshes (filled by .ci/install-deps)")
 set(MESH567_SHARED_MESH_DIR "" CACHE PATH "Optional ../shared/meshes, for the thesis models")
 
+# The default run is reproducible: every property starts from the same rapidcheck seed, so CI cannot pass
+# or fail by luck. The soak explores: a fresh random seed per run and ten times the cases. Either way a
+# failure prints the RC_PARAMS that replay it.
+if(MESH567_SOAK)
+  set(MESH567_RC_PARAMS "RC_PARAMS=max_success=1000")
+else()
+  set(MESH567_RC_PARAMS "RC_PARAMS=seed=567")
+endif()
+
 file(GLOB_RECURSE MESH567_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source IN LISTS MESH567_TEST_SOURCES)
   get_filename_component(name ${source} NAME_WE)
@@ -30,5 +39,5 @@ foreach(source IN LISTS MESH567_TEST_SOURCES)
   if(MESH567_SOAK)
     target_compile_definitions(${name} PRIVATE MESH567_SOAK=1)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 ENVIRONMENT "${MESH567_RC_PARAMS}")
 endforeach()

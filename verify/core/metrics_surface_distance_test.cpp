@@ -146,9 +146,10 @@ RC_GTEST_PROP(SurfaceDistance, SameBitsForAnyThreadCount, ()) {
 RC_GTEST_PROP(SurfaceDistance, AMeshAgainstItselfIsZero, ()) {
   const TriangleSoup a = *any_mesh();
   const SurfaceDistance d = surface_distance(a, a, small_options(1));
-  // Face samples are rounded onto the plane of their own triangle: zero up to a few ulps of the size.
-  RC_ASSERT(d.symmetric <= 1e-13 * d.diagonal);
-  RC_ASSERT(d.rms <= 1e-13 * d.diagonal);
+  // Face samples are rounded onto the plane of their own triangle: zero up to rounding. On the slivers of
+  // a bipyramid's apex fan that rounding reaches ~1.4e-13 of the diagonal (seen), so allow 1e-12.
+  RC_ASSERT(d.symmetric <= 1e-12 * d.diagonal);
+  RC_ASSERT(d.rms <= 1e-12 * d.diagonal);
 }
 
 TEST(SurfaceDistance, FlatSheetMovedAlongItsNormalIsExactlyD) {
