@@ -68,6 +68,38 @@ Vec3 project(const Vec3& q, const std::vector<Triangle>& star, const std::vector
   return best;
 }
 
+//! Among input vertex c and then its neighbours, the one nearest to p, the smaller index on a tie.
+VertexIndex nearest_in_star(VertexIndex c, const Vec3& p, const InputStars& stars, const std::vector<Vec3>& positions) {
+  VertexIndex best = c;
+  double best_distance2 = squared_norm(positions[c] - p);
+  for (const VertexIndex w : stars.neighbours[c]) {
+    const double distance2 = squared_norm(positions[w] - p);
+    if (distance2 < best_distance2 || (distance2 == best_distance2 && w < best)) {
+      best = w;
+      best_distance2 = distance2;
+    }
+  }
+  return best;
+}
+
+//! The fold guard: true when every face around v, with v at x and its other corners at `current`,
+//! is not degenerate and its area vector has a positive dot product with the one it has at `current`.
+bool is_safe(const Mesh& mesh, VH v, const Vec3& x, const std::vector<Vec3>& current) {
+  const VertexIndex moved = static_cast<VertexIndex>(v.idx());
+  for (const Mesh::FaceHandle f : mesh.vf_range(v)) {
+    Triangle t{};
+    std::size_t k = 0;
+    for (const VH corner : mesh.fv_range(f)) t[k++] = static_cast<VertexIndex>(corner.idx());
+    t = canonical(t);
+    std::array<Vec3, 3> after{};
+    for (std::size_t i = 0; i < 3; ++i) after[i] = t[i] == moved ? x : current[t[i]];
+    if (numeric::is_degenerate(after[0], after[1], after[2])) return false;
+    const Vec3 before = numeric::area_vector(current[t[0]], current[t[1]], current[t[2]]);
+    if (!(dot(numeric::area_vector(after[0], after[1], after[2]), before) > 0.0)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::vector<bool> feature_vertices(const TriangleSoup& input_surface, double rigidity) {
@@ -127,10 +159,16 @@ EnhanceResult enhance(Mesh& mesh, const TriangleSoup& input_surface, const Enhan
     }
   }
 
-  std::vector<Vec3> old_positions(slots);
+  // Every proposal is computed from the positions at the start of the iteration (Jacobi), so the
+  // visit order only matters in the acceptance pass, which is by ascending index.
+  const std::vector<Vec3>& input_positions = input_surface.positions;
+  std::vector<Vec3> start(slots);
+  std::vector<Vec3> accepted(slots);
+  std::vector<Vec3> proposed(slots);
+  std::vector<VertexIndex> proposed_correspondence(slots, 0);
   std::vector<VertexIndex> ring;
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
-    for (const VH v : mesh.vertices()) old_positions[static_cast<std::size_t>(v.idx())] = to_vec3(mesh.point(v));
+    for (const VH v : mesh.vertices()) start[static_cast<std::size_t>(v.idx())] = to_vec3(mesh.point(v));
     for (const VH v : mesh.vertices()) {
       const std::size_t i = static_cast<std::size_t>(v.idx());
       if (fixed[i]) continue;
@@ -138,23 +176,36 @@ EnhanceResult enhance(Mesh& mesh, const TriangleSoup& input_surface, const Enhan
       for (const VH w : mesh.vv_range(v)) ring.push_back(static_cast<VertexIndex>(w.idx()));
       std::sort(ring.begin(), ring.end());
       Vec3 sum{};
-      for (const VertexIndex w : ring) sum = sum + old_positions[w];
+      for (const VertexIndex w : ring) sum = sum + start[w];
       const Vec3 centroid = sum / static_cast<double>(ring.size());
-      const Vec3& p = old_positions[i];
+      const Vec3& p = start[i];
       const Vec3 relaxed = p + options.speed * (centroid - p);
+      proposed[i] = project(relaxed, stars.triangles[correspondence[i]], input_positions);
+      proposed_correspondence[i] = nearest_in_star(correspondence[i], proposed[i], stars, input_positions);
+    }
 
-      const Vec3 projected = project(relaxed, stars.triangles[correspondence[i]], input_surface.positions);
-      VertexIndex best = correspondence[i];
-      double best_distance2 = squared_norm(input_surface.positions[best] - projected);
-      for (const VertexIndex w : stars.neighbours[correspondence[i]]) {
-        const double distance2 = squared_norm(input_surface.positions[w] - projected);
-        if (distance2 < best_distance2 || (distance2 == best_distance2 && w < best)) {
-          best = w;
-          best_distance2 = distance2;
-        }
+    accepted = start;
+    for (const VH v : mesh.vertices()) {
+      const std::size_t i = static_cast<std::size_t>(v.idx());
+      if (fixed[i]) continue;
+      if (is_safe(mesh, v, proposed[i], accepted)) {
+        accepted[i] = proposed[i];
+        correspondence[i] = proposed_correspondence[i];
+        continue;
       }
-      correspondence[i] = best;
-      mesh.set_point(v, to_point(projected));
+      // Staying on the surface where the vertex already is: for a vertex that an earlier move put on the
+      // input this is nearly no move, so the guard rarely has to leave it where it was.
+      const Vec3 fallback = project(accepted[i], stars.triangles[correspondence[i]], input_positions);
+      if (is_safe(mesh, v, fallback, accepted)) {
+        accepted[i] = fallback;
+        correspondence[i] = nearest_in_star(correspondence[i], fallback, stars, input_positions);
+      } else {
+        ++result.rejected_moves;
+      }
+    }
+    for (const VH v : mesh.vertices()) {
+      const std::size_t i = static_cast<std::size_t>(v.idx());
+      if (!fixed[i]) mesh.set_point(v, to_point(accepted[i]));
     }
     ++result.iterations;
   }

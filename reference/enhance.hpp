@@ -24,6 +24,9 @@ struct EnhanceResult {
   std::size_t iterations = 0;
   //! Live pipeline vertices held fixed because they are input feature vertices.
   std::size_t fixed_vertices = 0;
+  //! (vertex, iteration) pairs in which the fold guard refused both the relaxed-and-projected position
+  //! and the projection of the vertex's current position, so the vertex stayed where it was.
+  std::size_t rejected_moves = 0;
 };
 
 //! One flag per input vertex: true when two of its incident faces (any two, not only neighbours) have
@@ -34,8 +37,16 @@ std::vector<bool> feature_vertices(const TriangleSoup& input_surface, double rig
 //! Relaxes and back-projects every live vertex of `mesh` onto `input_surface`, except the feature
 //! vertices: pipeline vertex i is one when i < input vertex count and feature_vertices(...)[i]; the
 //! conversion phases keep input vertex i as vertex i at its input position, and decimation keeps it
-//! there when it is pinned (DecimateOptions::pinned). After at least one iteration every live vertex
-//! lies on an input triangle (up to the rounding of the closest-point formula).
+//! there when it is pinned (DecimateOptions::pinned). Each iteration proposes every move from the
+//! positions at its start, then accepts them in ascending vertex index under a fold guard (ALGORITHM.md
+//! 5.5): a move that would make a face around the vertex degenerate (face_geometry.hpp) or turn it over
+//! is replaced by the projection of the vertex's current position, or refused (counted in
+//! rejected_moves).
+//! Guarantees: the face list is unchanged; feature vertices are bitwise unmoved; a face that is not
+//! degenerate stays so, and no accepted move turns a face over, hence a mesh that validate() accepts
+//! stays valid (a face a vertex moved in is never degenerate, one no vertex moved in is unchanged). A
+//! vertex that ever moved lies on an input triangle (up to the rounding of the closest-point formula);
+//! one whose moves were all refused keeps its position.
 //! Throws std::invalid_argument when the input surface is not valid (validate()), a feature vertex is
 //! not at its input position, or an option is not finite or iterations is negative.
 //! O(V log V) to find the first correspondences, then O(V) per iteration.

@@ -1,6 +1,8 @@
-// Geometry enhancement: connectivity is untouched, feature vertices stay where they are, and afterwards
-// every vertex lies on the input surface (checked by brute force over all input triangles). The last
-// property runs the whole reference pipeline (conversion, pinned decimation, enhancement).
+// Geometry enhancement: connectivity is untouched, feature vertices stay where they are, afterwards every
+// vertex lies on the input surface (checked by brute force over all input triangles), and the fold guard
+// keeps every face from collapsing or turning over. The pipeline properties run the whole reference
+// pipeline (conversion, pinned decimation, enhancement) and recompute every iteration from the formulas
+// of ALGORITHM.md 5.5, bit for bit.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
@@ -11,8 +13,10 @@
 #include <limits>
 #include <map>
 #include <random>
+#include <set>
 
 #include "core/numeric/closest_point.hpp"
+#include "core/numeric/face_geometry.hpp"
 #include "core/validate.hpp"
 #include "reference/convert.hpp"
 #include "reference/decimate.hpp"
@@ -50,17 +54,25 @@ double mean_edge_length(const TriangleSoup& soup) {
   return sum / static_cast<double>(3 * soup.triangles.size());
 }
 
-//! Everything enhancement promises (ALGORITHM.md 5.6), for a mesh whose vertex i < input size was input
-//! vertex i.
-void check_enhanced(const TriangleSoup& before, const TriangleSoup& after, const TriangleSoup& input,
-                    const std::vector<Mesh::VertexHandle>& live, const std::vector<bool>& feature) {
+//! Everything enhancement promises about positions (ALGORITHM.md 5.6), for a mesh whose vertex i < input
+//! size was input vertex i: the face list is kept, features are unmoved, and every other vertex lies on
+//! the input surface unless the fold guard refused all its moves, which leaves it bitwise where it was.
+//! Returns how many vertices were left off the surface.
+std::size_t check_enhanced(const TriangleSoup& before, const TriangleSoup& after, const TriangleSoup& input,
+                           const std::vector<Mesh::VertexHandle>& live, const std::vector<bool>& feature,
+                           const EnhanceResult& result) {
   RC_ASSERT(after.triangles == before.triangles);
   const double tolerance = 1e-9 * bounding_box_diagonal(input);
+  std::size_t off_surface = 0;
   for (std::size_t k = 0; k < after.positions.size(); ++k) {
     const std::size_t original = static_cast<std::size_t>(live[k].idx());
     if (original < feature.size() && feature[original]) RC_ASSERT(after.positions[k] == input.positions[original]);
-    RC_ASSERT(distance_to_surface(after.positions[k], input) <= tolerance);
+    if (distance_to_surface(after.positions[k], input) <= tolerance) continue;
+    RC_ASSERT(result.rejected_moves >= result.iterations);
+    RC_ASSERT(after.positions[k] == before.positions[k]);
+    ++off_surface;
   }
+  return off_surface;
 }
 
 std::vector<Mesh::VertexHandle> live_vertices(const Mesh& mesh) {
@@ -101,26 +113,212 @@ RC_GTEST_PROP(Enhance, JitteredMeshReturnsOntoTheSurface, ()) {
   const EnhanceResult result = enhance(mesh, input, options);
   RC_ASSERT(result.iterations == static_cast<std::size_t>(options.iterations));
   RC_ASSERT(result.fixed_vertices == static_cast<std::size_t>(std::count(feature.begin(), feature.end(), true)));
-  check_enhanced(before, to_soup(mesh), input, live_vertices(mesh), feature);
+  const std::size_t off_surface = check_enhanced(before, to_soup(mesh), input, live_vertices(mesh), feature, result);
+  RC_CLASSIFY(off_surface > 0, "guard kept a vertex off the surface");
 }
 
-RC_GTEST_PROP(Enhance, WholeReferencePipelineEndsOnTheSurface, ()) {
-  const TriangleSoup input = *rc::gen::resize(25, verify::closed_mesh());
+//! ALGORITHM.md 5.5 recomputed on the soup, with neither OpenMesh nor the search grid: brute-force
+//! nearest input vertex, stars and rings rebuilt from the face lists. `fixed` is per soup vertex.
+struct Recomputed {
+  std::vector<Vec3> positions;
+  std::size_t rejected_moves = 0;
+};
+
+Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<bool>& fixed, const TriangleSoup& input,
+                                   const EnhanceOptions& options) {
+  const auto canonical = [](Triangle t) {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    return t;
+  };
+  const auto sorted = [](Triangle t) {
+    std::sort(t.begin(), t.end());
+    return t;
+  };
+  const std::vector<Vec3>& in = input.positions;
+  std::vector<Triangle> input_faces;
+  for (const Triangle& t : input.triangles) input_faces.push_back(canonical(t));
+  std::sort(input_faces.begin(), input_faces.end(),
+            [&](const Triangle& l, const Triangle& r) { return sorted(l) < sorted(r); });
+  std::vector<std::vector<Triangle>> star(in.size());
+  std::vector<std::set<VertexIndex>> input_ring(in.size());
+  for (const Triangle& t : input_faces) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      star[t[k]].push_back(t);
+      input_ring[t[k]].insert({t[(k + 1) % 3], t[(k + 2) % 3]});
+    }
+  }
+  const std::size_t n = mesh.positions.size();
+  std::vector<std::set<VertexIndex>> ring(n);
+  std::vector<std::vector<Triangle>> faces_around(n);
+  for (const Triangle& t : mesh.triangles) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      ring[t[k]].insert({t[(k + 1) % 3], t[(k + 2) % 3]});
+      faces_around[t[k]].push_back(canonical(t));
+    }
+  }
+  const auto project = [&](const Vec3& q, VertexIndex c) {
+    Vec3 best{};
+    double best_d2 = std::numeric_limits<double>::infinity();
+    for (const Triangle& t : star[c]) {
+      const Vec3 x = numeric::closest_point_on_triangle(q, in[t[0]], in[t[1]], in[t[2]]);
+      if (squared_norm(q - x) < best_d2) {
+        best = x;
+        best_d2 = squared_norm(q - x);
+      }
+    }
+    return best;
+  };
+  const auto correspondence_of = [&](const Vec3& p, VertexIndex c) {
+    VertexIndex best = c;
+    for (const VertexIndex j : input_ring[c]) {
+      const double d2 = squared_norm(in[j] - p);
+      const double best_d2 = squared_norm(in[best] - p);
+      if (d2 < best_d2 || (d2 == best_d2 && j < best)) best = j;
+    }
+    return best;
+  };
+  const auto safe = [&](std::size_t v, const Vec3& x, const std::vector<Vec3>& q) {
+    for (const Triangle& t : faces_around[v]) {
+      std::array<Vec3, 3> moved{};
+      for (std::size_t k = 0; k < 3; ++k) moved[k] = t[k] == v ? x : q[t[k]];
+      const Vec3 before = numeric::area_vector(q[t[0]], q[t[1]], q[t[2]]);
+      if (numeric::is_degenerate(moved[0], moved[1], moved[2]) ||
+          !(dot(numeric::area_vector(moved[0], moved[1], moved[2]), before) > 0.0)) {
+        return false;
+      }
+    }
+    return true;
+  };
+
+  std::vector<VertexIndex> c(n, 0);
+  for (std::size_t v = 0; v < n; ++v) {
+    double best_d2 = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < in.size(); ++j) {
+      const double d2 = squared_norm(in[j] - mesh.positions[v]);
+      if (!star[j].empty() && d2 < best_d2) {
+        c[v] = static_cast<VertexIndex>(j);
+        best_d2 = d2;
+      }
+    }
+  }
+  Recomputed out{mesh.positions, 0};
+  for (int iteration = 0; iteration < options.iterations; ++iteration) {
+    const std::vector<Vec3> p = out.positions;
+    std::vector<Vec3> proposed(n);
+    std::vector<VertexIndex> proposed_c(n);
+    for (std::size_t v = 0; v < n; ++v) {
+      if (fixed[v]) continue;
+      Vec3 m{};
+      for (const VertexIndex w : ring[v]) m = m + p[w];
+      m = m / static_cast<double>(ring[v].size());
+      proposed[v] = project(p[v] + options.speed * (m - p[v]), c[v]);
+      proposed_c[v] = correspondence_of(proposed[v], c[v]);
+    }
+    std::vector<Vec3>& q = out.positions;
+    for (std::size_t v = 0; v < n; ++v) {
+      if (fixed[v]) continue;
+      if (safe(v, proposed[v], q)) {
+        q[v] = proposed[v];
+        c[v] = proposed_c[v];
+        continue;
+      }
+      const Vec3 fallback = project(q[v], c[v]);
+      if (safe(v, fallback, q)) {
+        q[v] = fallback;
+        c[v] = correspondence_of(fallback, c[v]);
+      } else {
+        ++out.rejected_moves;
+      }
+    }
+  }
+  return out;
+}
+
+//! What the fold guard promises for each single move (ALGORITHM.md 5.6), seen from outside: `from` and
+//! `to` are the positions after k and k + 1 iterations. Vertices are accepted in ascending index, so in
+//! between, face (a, b, c) passed through the states where its corners below some index had moved; every
+//! state a move produced is not degenerate and faces the way the state before it did.
+void check_single_moves(const std::vector<Vec3>& from, const std::vector<Vec3>& to, const std::vector<Triangle>& faces) {
+  for (const Triangle& t : faces) {
+    Triangle order = t;
+    std::sort(order.begin(), order.end());
+    std::array<Vec3, 3> state{from[t[0]], from[t[1]], from[t[2]]};
+    for (const VertexIndex moved : order) {
+      const std::size_t k = static_cast<std::size_t>(std::find(t.begin(), t.end(), moved) - t.begin());
+      if (to[moved] == from[moved]) continue;
+      const Vec3 n_before = numeric::area_vector(state[0], state[1], state[2]);
+      state[k] = to[moved];
+      RC_ASSERT(!numeric::is_degenerate(state[0], state[1], state[2]));
+      RC_ASSERT(dot(numeric::area_vector(state[0], state[1], state[2]), n_before) > 0.0);
+    }
+  }
+}
+
+//! The whole reference pipeline on `input`, then everything 5.6 promises about the enhanced mesh, and the
+//! same result from enhance_by_the_formulas. Returns the enhancement's result for classification.
+EnhanceResult check_pipeline(const TriangleSoup& input) {
   const std::vector<bool> feature = feature_vertices(input, 0.15);
   Mesh mesh = to_openmesh(input);
   convert_to_567(mesh);
   DecimateOptions decimate_options;
   decimate_options.target_faces = input.triangles.size();
   decimate_options.pinned = feature;
-  const DecimateResult decimated = decimate(mesh, decimate_options);
+  decimate(mesh, decimate_options);
   const TriangleSoup before = to_soup(mesh);
-  enhance(mesh, input, {});
-  const TriangleSoup after = to_soup(mesh);
   RC_ASSERT(validate(before).valid);
-  // Not promised (ALGORITHM.md 5.7): projection can pull neighbours onto one point near a sharp corner.
-  RC_CLASSIFY(!validate(after).valid, "enhanced mesh has a zero-area face");
-  check_enhanced(before, after, input, live_vertices(mesh), feature);
-  RC_TAG(decimated.stop_reason);
+  const std::vector<Mesh::VertexHandle> live = live_vertices(mesh);
+  const Mesh decimated = mesh;
+  const EnhanceResult result = enhance(mesh, input, {});
+  const TriangleSoup after = to_soup(mesh);
+
+  RC_ASSERT(validate(after).valid);
+  const std::size_t off_surface = check_enhanced(before, after, input, live, feature, result);
+  RC_CLASSIFY(off_surface > 0, "guard kept a vertex off the surface");
+  // to_soup starts every face at its smallest vertex, so these are the canonical corners of 0.3.
+  for (const Triangle& t : after.triangles) {
+    if (numeric::is_degenerate(before.positions[t[0]], before.positions[t[1]], before.positions[t[2]])) continue;
+    RC_ASSERT(!numeric::is_degenerate(after.positions[t[0]], after.positions[t[1]], after.positions[t[2]]));
+  }
+  // A run of k iterations is the first k iterations of a longer one.
+  std::vector<Vec3> previous = before.positions;
+  for (int k = 1; k <= EnhanceOptions{}.iterations; ++k) {
+    Mesh prefix = decimated;
+    EnhanceOptions options;
+    options.iterations = k;
+    enhance(prefix, input, options);
+    const std::vector<Vec3> current = to_soup(prefix).positions;
+    check_single_moves(previous, current, after.triangles);
+    previous = current;
+  }
+  RC_ASSERT(previous == after.positions);
+
+  std::vector<bool> fixed(live.size());
+  for (std::size_t k = 0; k < live.size(); ++k) {
+    const std::size_t original = static_cast<std::size_t>(live[k].idx());
+    fixed[k] = original < feature.size() && feature[original];
+  }
+  const Recomputed recomputed = enhance_by_the_formulas(before, fixed, input, {});
+  RC_ASSERT(recomputed.positions == after.positions);
+  RC_ASSERT(recomputed.rejected_moves == result.rejected_moves);
+  return result;
+}
+
+// Without the fold guard (measured by disabling it), about one pipeline run in two hundred ended with a
+// zero-area face (validate fails), one in twenty with a degenerate one, and almost every run had a move
+// that turned a face over; these three properties run 300 cases between them, enough to see all three.
+RC_GTEST_PROP(Enhance, WholePipelineOnClosedMeshesStaysValid, ()) {
+  const EnhanceResult result = check_pipeline(*rc::gen::resize(25, verify::closed_mesh()));
+  RC_CLASSIFY(result.rejected_moves > 0, "guard refused a move");
+}
+
+RC_GTEST_PROP(Enhance, WholePipelineOnStressMeshesStaysValid, ()) {
+  const EnhanceResult result = check_pipeline(*rc::gen::resize(25, verify::stress_mesh()));
+  RC_CLASSIFY(result.rejected_moves > 0, "guard refused a move");
+}
+
+RC_GTEST_PROP(Enhance, WholePipelineOnAnyMeshesStaysValid, ()) {
+  const EnhanceResult result = check_pipeline(*rc::gen::resize(25, verify::any_mesh()));
+  RC_CLASSIFY(result.rejected_moves > 0, "guard refused a move");
 }
 
 RC_GTEST_PROP(Enhance, ResultDependsOnVertexIndicesAndPositionsOnly, ()) {
@@ -143,6 +341,67 @@ RC_GTEST_PROP(Enhance, ResultDependsOnVertexIndicesAndPositionsOnly, ()) {
   enhance(a, input);
   enhance(b, shuffled(input));
   RC_ASSERT(to_soup(a) == to_soup(b));
+}
+
+// The input is a tall tetrahedron; the mesh is the same tetrahedron with its apex A cut off into a small
+// triangle u_b, u_c, u_d lifted half a unit above A, each u offset towards the base corner it is named
+// after (B, C, D stay where they are):
+//
+//        side view                      top view, z = 4.5
+//   z = 4.5   u_c  u_b      (towards C)  u_c
+//               \ /                        \      (the cap triangle)
+//   z = 4        A                   A .  u_b  (towards B)
+//               / \                        /
+//   z = 0      C   B        (towards D)  u_d
+//
+// Every relaxed cap vertex stays in A's vertex region (outside A, where the closest point of every star
+// triangle is A itself), so all three propose exactly A. Accepting in ascending index, the first cap
+// vertex goes to A; each of the other two would then share a face with it at A (zero area), and its
+// fallback, the projection of where it is, is A again: both are refused. Without the guard all three
+// meet at A and the cap has zero area. With rigidity -1.5 no vertex is a feature (a dot product of unit
+// normals is never below -1).
+TEST(Enhance, GuardRefusesTheSecondVertexProjectedOntoACorner) {
+  TriangleSoup input;
+  input.positions = {{0, 0, 4}, {2, 0, 0}, {-1, 2, 0}, {-1, -2, 0}};
+  input.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}};
+  ASSERT_TRUE(validate(input).valid);
+  const Vec3 apex = input.positions[0];
+  const std::array<Vec3, 3> cap{Vec3{0.4, 0, 4.5}, Vec3{-0.18, 0.36, 4.5}, Vec3{-0.18, -0.36, 4.5}};
+  EnhanceOptions options;
+  options.rigidity = -1.5;
+  options.iterations = 1;
+  // Each labelling gives the lowest cap index to another cap vertex, and that one is the one to reach A.
+  for (VertexIndex first = 0; first < 3; ++first) {
+    const auto u = [first](VertexIndex k) { return static_cast<VertexIndex>(3 + (k + 3 - first) % 3); };
+    TriangleSoup shape;
+    shape.positions = {input.positions[1], input.positions[2], input.positions[3], {}, {}, {}};
+    for (VertexIndex k = 0; k < 3; ++k) shape.positions[u(k)] = cap[k];
+    const VertexIndex b = 0, c = 1, d = 2;
+    shape.triangles = {{u(0), b, c},    {u(0), c, u(1)}, {u(1), c, d},    {u(1), d, u(2)},
+                       {u(2), d, b},    {u(2), b, u(0)}, {u(0), u(1), u(2)}, {b, d, c}};
+    ASSERT_TRUE(validate(shape).valid);
+
+    Mesh mesh = to_openmesh(shape);
+    const EnhanceResult result = enhance(mesh, input, options);
+    EXPECT_EQ(result.fixed_vertices, 0U);
+    EXPECT_EQ(result.rejected_moves, 2U);
+    const TriangleSoup after = to_soup(mesh);
+    EXPECT_TRUE(validate(after).valid);
+    EXPECT_EQ(after.positions[3], apex);
+    EXPECT_EQ(after.positions[4], shape.positions[4]);
+    EXPECT_EQ(after.positions[5], shape.positions[5]);
+    EXPECT_EQ(after.positions[u(first)], apex) << "cap vertex " << first << " has the lowest index";
+
+    Mesh longer = to_openmesh(shape);
+    const EnhanceResult longer_result = enhance(longer, input, {.speed = 0.1, .iterations = 10, .rigidity = -1.5});
+    const TriangleSoup longer_after = to_soup(longer);
+    EXPECT_GT(longer_result.rejected_moves, 0U);
+    EXPECT_TRUE(validate(longer_after).valid);
+    for (const Triangle& t : longer_after.triangles) {
+      EXPECT_FALSE(numeric::is_degenerate(longer_after.positions[t[0]], longer_after.positions[t[1]],
+                                          longer_after.positions[t[2]]));
+    }
+  }
 }
 
 TEST(Enhance, UnreferencedInputVertexIsNeverACorrespondence) {
