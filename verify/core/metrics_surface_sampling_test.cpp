@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/mesh_stats.hpp"
 #include "core/metrics/surface_sampling.hpp"
 #include "core/metrics/triangle_bvh.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
@@ -132,7 +133,9 @@ RC_GTEST_PROP(SurfaceSampling, EverySampleLiesOnTheSurface, ()) {
   RC_ASSERT(s.edge_samples >= edges.size());
   RC_ASSERT(s.vertex_samples == soup.positions.size());
   const metrics::TriangleBvh bvh(soup);
-  for (const Vec3& p : s.points) RC_ASSERT(bvh.nearest(p).distance <= 1e-12);
+  // Rounding scales with the mesh: a sample is off its triangle by a few ulps of the coordinates.
+  const double tolerance = 1e-12 * compute_stats(soup).bbox_diagonal;
+  for (const Vec3& p : s.points) RC_ASSERT(bvh.nearest(p).distance <= tolerance);
 }
 
 TEST(SurfaceSampling, RejectsUnmeasurableSoups) {
