@@ -9,5 +9,6 @@ namespace mesh567::app {
 void add_stats_command(CLI::App& app);
 void add_remesh_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
+void add_features_command(CLI::App& app);
 
 }  // namespace mesh567::app

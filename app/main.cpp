@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   mesh567::app::add_stats_command(app);
   mesh567::app::add_remesh_command(app);
   mesh567::app::add_compare_command(app);
+  mesh567::app::add_features_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

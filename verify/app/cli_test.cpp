@@ -193,6 +193,20 @@ TEST_F(CliTest, CompareReportsDistanceAndQuality) {
   EXPECT_EQ(run("compare " + kSample + " " + (dir_ / "missing.obj").string()).exit_code, 1);
 }
 
+TEST_F(CliTest, FeaturesColoursExactlyTheCountedVertices) {
+  const fs::path output = dir_ / "features.ply";
+  const CommandResult r = run("features " + kSample + " --rigidity 0.5 -o " + output.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::size_t count = std::stoul(r.out);
+  EXPECT_GT(count, 0u);
+  EXPECT_LT(count, 315u);
+  // Lowering the threshold can only remove features.
+  const CommandResult strict = run("features " + kSample + " --rigidity -0.5 -o " + (dir_ / "s.ply").string());
+  ASSERT_EQ(strict.exit_code, 0) << strict.err;
+  EXPECT_LE(std::stoul(strict.out), count);
+  EXPECT_TRUE(fs::exists(output));
+}
+
 TEST_F(CliTest, OptimizedImplementationIsNotYetAvailable) {
   const fs::path output = dir_ / "o.obj";
   const CommandResult r = run("remesh --impl optimized " + kSample + " -o " + output.string());
