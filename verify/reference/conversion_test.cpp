@@ -18,35 +18,14 @@
 #include "core/validate.hpp"
 #include "reference/convert.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
+#include "verify/support/mesh_invariants.hpp"
 
 namespace mesh567::reference {
 namespace {
 
-// Property sizes: small by default (the whole suite runs in seconds), the generators' maximum when soaking.
-#ifdef MESH567_SOAK
-constexpr int size(int) { return 100; }
-#else
-constexpr int size(int n) { return n; }
-#endif
-
-std::vector<std::size_t> valence_counts(const TriangleSoup& soup) {
-  std::vector<std::set<VertexIndex>> n(soup.positions.size());
-  for (const Triangle& t : soup.triangles) {
-    for (std::size_t k = 0; k < 3; ++k) n[t[k]].insert(t[(k + 1) % 3]);
-  }
-  std::vector<std::size_t> counts(9, 0);  // counts[8] collects everything above 7
-  for (const auto& s : n) ++counts[std::min<std::size_t>(s.size(), 8)];
-  return counts;
-}
-
-long euler_characteristic(const TriangleSoup& soup) {
-  std::set<std::pair<VertexIndex, VertexIndex>> edges;
-  for (const Triangle& t : soup.triangles) {
-    for (std::size_t k = 0; k < 3; ++k) edges.insert(std::minmax(t[k], t[(k + 1) % 3]));
-  }
-  return static_cast<long>(soup.positions.size()) - static_cast<long>(edges.size()) +
-         static_cast<long>(soup.triangles.size());
-}
+using verify::property_size;
+using verify::valence_count_outside_567;
+using verify::valence_counts;
 
 // Components by shared vertices; with the Euler characteristic it pins down the genus.
 std::size_t component_count(const TriangleSoup& soup) {
@@ -65,26 +44,16 @@ std::size_t component_count(const TriangleSoup& soup) {
   return roots.size();
 }
 
-struct Converted {
-  TriangleSoup output;
-  ConversionResult result;
-};
+using Converted = verify::PhaseRun<ConversionResult>;
 
 Converted convert(const TriangleSoup& input) {
-  Mesh mesh = to_openmesh(input);
-  Converted c;
-  c.result = convert_to_567(mesh);
-  c.output = to_soup(mesh);
-  return c;
+  return verify::run_phase(input, [](Mesh& mesh) { return convert_to_567(mesh); });
 }
 
 std::string violation(const TriangleSoup& input, const Converted& c) {
-  const ValidationReport report = validate(c.output);
-  if (!report.valid) return "invalid output: " + (report.problems.empty() ? "" : report.problems.front());
-  if (euler_characteristic(c.output) != euler_characteristic(input)) return "Euler characteristic changed";
+  if (std::string problem = verify::validity_or_euler_violation(input, c.output); !problem.empty()) return problem;
   if (component_count(c.output) != component_count(input)) return "component count changed";
-  const auto counts = valence_counts(c.output);
-  const std::size_t outside = c.output.positions.size() - counts[5] - counts[6] - counts[7];
+  const std::size_t outside = valence_count_outside_567(c.output);
   if (outside != 0) return std::to_string(outside) + " vertices outside valence 5-7";
   if (c.result.high_valence.faces_after != c.output.triangles.size()) return "face count not reported";
   return {};
@@ -106,24 +75,24 @@ TEST(Conversion, FixedMeshes) {
 }
 
 RC_GTEST_PROP(Conversion, FiveSixSevenOnClosedMeshesOfAnyGenus, ()) {
-  const TriangleSoup input = *rc::gen::resize(size(30), verify::closed_mesh());
+  const TriangleSoup input = *rc::gen::resize(property_size(30), verify::closed_mesh());
   RC_ASSERT(violation(input, convert(input)) == "");
 }
 
 RC_GTEST_PROP(Conversion, FiveSixSevenOnStressMeshes, ()) {
-  const TriangleSoup input = *rc::gen::resize(size(30), verify::stress_mesh());
+  const TriangleSoup input = *rc::gen::resize(property_size(30), verify::stress_mesh());
   RC_ASSERT(violation(input, convert(input)) == "");
 }
 
 RC_GTEST_PROP(Conversion, Deterministic, ()) {
-  const TriangleSoup input = *rc::gen::resize(size(20), verify::any_mesh());
+  const TriangleSoup input = *rc::gen::resize(property_size(20), verify::any_mesh());
   RC_ASSERT(convert(input).output == convert(input).output);
 }
 
 // Face order and each face's first corner are the only things OpenMesh numbers differently here; the
 // output must not notice (ALGORITHM.md §0.1).
 RC_GTEST_PROP(Conversion, IndependentOfFaceOrderAndFirstCorner, ()) {
-  const TriangleSoup input = *rc::gen::resize(size(20), verify::any_mesh());
+  const TriangleSoup input = *rc::gen::resize(property_size(20), verify::any_mesh());
   TriangleSoup permuted = input;
   const auto seed = *rc::gen::arbitrary<std::uint64_t>();
   std::mt19937_64 rng(seed);

@@ -11,7 +11,6 @@
 #include <limits>
 #include <map>
 #include <random>
-#include <set>
 #include <utility>
 
 #include "core/validate.hpp"
@@ -21,6 +20,7 @@
 #include "reference/subdivide.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
 #include "verify/support/editable_mesh.hpp"
+#include "verify/support/mesh_invariants.hpp"
 
 namespace mesh567::reference {
 namespace {
@@ -55,27 +55,8 @@ TriangleSoup icosphere(int levels) {
   return soup;
 }
 
-std::size_t valence_count_outside_567(const TriangleSoup& soup) {
-  std::vector<std::set<VertexIndex>> neighbours(soup.positions.size());
-  for (const Triangle& t : soup.triangles) {
-    for (std::size_t i = 0; i < 3; ++i) {
-      neighbours[t[i]].insert(t[(i + 1) % 3]);
-      neighbours[t[(i + 1) % 3]].insert(t[i]);
-    }
-  }
-  return static_cast<std::size_t>(std::count_if(neighbours.begin(), neighbours.end(), [](const auto& n) {
-    return n.size() < 5 || n.size() > 7;
-  }));
-}
-
-long euler_characteristic(const TriangleSoup& soup) {
-  std::set<std::pair<VertexIndex, VertexIndex>> edges;
-  for (const Triangle& t : soup.triangles) {
-    for (std::size_t i = 0; i < 3; ++i) edges.insert(std::minmax(t[i], t[(i + 1) % 3]));
-  }
-  return static_cast<long>(soup.positions.size()) - static_cast<long>(edges.size()) +
-         static_cast<long>(soup.triangles.size());
-}
+using verify::euler_characteristic;
+using verify::valence_count_outside_567;
 
 //! A random closed 5-6-7 mesh: a valence-5/6 icosphere or an all-6 torus, then random flips that keep
 //! every valence in 5..7 and the geometry unfolded (EditableMesh's legality).
@@ -102,17 +83,10 @@ rc::Gen<TriangleSoup> mesh_567() {
   });
 }
 
-struct DecimateRun {
-  DecimateResult result;
-  TriangleSoup output;
-};
+using DecimateRun = verify::PhaseRun<DecimateResult>;
 
 DecimateRun decimate_soup(const TriangleSoup& input, const DecimateOptions& options) {
-  Mesh mesh = to_openmesh(input);
-  DecimateRun run;
-  run.result = decimate(mesh, options);
-  run.output = to_soup(mesh);
-  return run;
+  return verify::run_phase(input, [&](Mesh& mesh) { return decimate(mesh, options); });
 }
 
 //! The first broken promise of a run (ALGORITHM.md 4.7), or the empty string.

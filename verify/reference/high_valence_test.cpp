@@ -10,38 +10,17 @@
 #include <map>
 #include <set>
 
-#include "core/validate.hpp"
 #include "reference/high_valence.hpp"
 #include "reference/low_valence.hpp"
 #include "reference/subdivide.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
+#include "verify/support/mesh_invariants.hpp"
 
 namespace mesh567::reference {
 namespace {
 
-// Property sizes: small by default (the whole suite runs in seconds), the generators' maximum when soaking.
-#ifdef MESH567_SOAK
-constexpr int size(int) { return 100; }
-#else
-constexpr int size(int n) { return n; }
-#endif
-
-std::vector<std::set<VertexIndex>> rings(const TriangleSoup& soup) {
-  std::vector<std::set<VertexIndex>> n(soup.positions.size());
-  for (const Triangle& t : soup.triangles) {
-    for (std::size_t k = 0; k < 3; ++k) n[t[k]].insert(t[(k + 1) % 3]);
-  }
-  return n;
-}
-
-long euler_characteristic(const TriangleSoup& soup) {
-  std::set<std::pair<VertexIndex, VertexIndex>> edges;
-  for (const Triangle& t : soup.triangles) {
-    for (std::size_t k = 0; k < 3; ++k) edges.insert(std::minmax(t[k], t[(k + 1) % 3]));
-  }
-  return static_cast<long>(soup.positions.size()) - static_cast<long>(edges.size()) +
-         static_cast<long>(soup.triangles.size());
-}
+using verify::one_rings;
+using verify::property_size;
 
 // The state phase 3 is specified for: low valences removed, then 1-to-9 subdivided.
 TriangleSoup prepared(const TriangleSoup& input) {
@@ -51,25 +30,16 @@ TriangleSoup prepared(const TriangleSoup& input) {
   return to_soup(mesh);
 }
 
-struct Phase3 {
-  TriangleSoup output;
-  HighValenceResult result;
-};
+using Phase3 = verify::PhaseRun<HighValenceResult>;
 
 Phase3 run(const TriangleSoup& input) {
-  Mesh mesh = to_openmesh(input);
-  Phase3 r;
-  r.result = remove_high_valence(mesh);
-  r.output = to_soup(mesh);
-  return r;
+  return verify::run_phase(input, [](Mesh& mesh) { return remove_high_valence(mesh); });
 }
 
 std::string violation(const TriangleSoup& input, const Phase3& r) {
-  const ValidationReport report = validate(r.output);
-  if (!report.valid) return "invalid output: " + (report.problems.empty() ? "" : report.problems.front());
-  if (euler_characteristic(r.output) != euler_characteristic(input)) return "Euler characteristic changed";
-  const auto before = rings(input);
-  const auto after = rings(r.output);
+  if (std::string problem = verify::validity_or_euler_violation(input, r.output); !problem.empty()) return problem;
+  const auto before = one_rings(input);
+  const auto after = one_rings(r.output);
   const std::size_t n = input.positions.size();
   std::set<VertexIndex> pivots;
   std::size_t added = 0;
@@ -107,10 +77,7 @@ std::string violation(const TriangleSoup& input, const Phase3& r) {
   return {};
 }
 
-bool is_567(const TriangleSoup& soup) {
-  const auto n = rings(soup);
-  return std::all_of(n.begin(), n.end(), [](const auto& s) { return s.size() >= 5 && s.size() <= 7; });
-}
+bool is_567(const TriangleSoup& soup) { return verify::valence_count_outside_567(soup) == 0; }
 
 TEST(HighValence, EveryApexValenceOfASubdividedBipyramid) {
   //        apex (valence h)
@@ -145,7 +112,7 @@ TEST(HighValence, ApexValence200) {
 TEST(HighValence, RelaxationFollowsTheStatedFormula) {
   const TriangleSoup input = prepared(verify::bipyramid(40));
   const Phase3 r = run(input);
-  const auto n = rings(r.output);
+  const auto n = one_rings(r.output);
   ASSERT_FALSE(r.result.pivots.empty());
   for (const PivotSplit& s : r.result.pivots) {
     std::map<VertexIndex, Vec3> at;
@@ -192,7 +159,7 @@ TEST(HighValence, RelaxationRunsAtLeastHalfTheNewVertexCount) {
 }
 
 RC_GTEST_PROP(HighValence, TheoremOnPreparedMeshes, ()) {
-  const TriangleSoup input = prepared(*rc::gen::resize(size(25), verify::any_mesh()));
+  const TriangleSoup input = prepared(*rc::gen::resize(property_size(25), verify::any_mesh()));
   const Phase3 r = run(input);
   RC_TAG(r.result.pivots.empty() ? "no pivot" : "pivots");
   RC_ASSERT(violation(input, r) == "");
@@ -200,7 +167,7 @@ RC_GTEST_PROP(HighValence, TheoremOnPreparedMeshes, ()) {
 }
 
 RC_GTEST_PROP(HighValence, TheoremOnStressMeshes, ()) {
-  const TriangleSoup input = prepared(*rc::gen::resize(size(25), verify::stress_mesh()));
+  const TriangleSoup input = prepared(*rc::gen::resize(property_size(25), verify::stress_mesh()));
   const Phase3 r = run(input);
   RC_TAG(r.result.pivots.empty() ? "no pivot" : "pivots");
   RC_ASSERT(violation(input, r) == "");
@@ -208,7 +175,7 @@ RC_GTEST_PROP(HighValence, TheoremOnStressMeshes, ()) {
 }
 
 RC_GTEST_PROP(HighValence, Deterministic, ()) {
-  const TriangleSoup input = prepared(*rc::gen::resize(size(20), verify::stress_mesh()));
+  const TriangleSoup input = prepared(*rc::gen::resize(property_size(20), verify::stress_mesh()));
   RC_ASSERT(run(input).output == run(input).output);
 }
 

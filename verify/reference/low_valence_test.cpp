@@ -13,39 +13,21 @@
 #include <set>
 #include <sstream>
 
-#include "core/validate.hpp"
 #include "reference/low_valence.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
+#include "verify/support/mesh_invariants.hpp"
 
 namespace mesh567::reference {
 namespace {
 
-// Property sizes: small by default (the whole suite runs in seconds), the generators' maximum when soaking.
-#ifdef MESH567_SOAK
-constexpr int size(int) { return 100; }
-#else
-constexpr int size(int n) { return n; }
-#endif
+using verify::property_size;
 
 using Bary = std::array<Rational, 3>;
 
 std::vector<int> valences(const TriangleSoup& soup) {
-  std::vector<std::set<VertexIndex>> n(soup.positions.size());
-  for (const Triangle& t : soup.triangles) {
-    for (std::size_t k = 0; k < 3; ++k) n[t[k]].insert(t[(k + 1) % 3]);
-  }
   std::vector<int> v;
-  for (const auto& s : n) v.push_back(static_cast<int>(s.size()));
+  for (const auto& s : verify::one_rings(soup)) v.push_back(static_cast<int>(s.size()));
   return v;
-}
-
-long euler_characteristic(const TriangleSoup& soup) {
-  std::set<std::pair<VertexIndex, VertexIndex>> edges;
-  for (const Triangle& t : soup.triangles) {
-    for (std::size_t k = 0; k < 3; ++k) edges.insert(std::minmax(t[k], t[(k + 1) % 3]));
-  }
-  return static_cast<long>(soup.positions.size()) - static_cast<long>(edges.size()) +
-         static_cast<long>(soup.triangles.size());
 }
 
 // Returns an empty string when `output` is a zero-error refinement of `input` according to `result`,
@@ -116,24 +98,15 @@ std::string zero_error_violation(const TriangleSoup& input, const TriangleSoup& 
   return {};
 }
 
-struct Phase1 {
-  TriangleSoup output;
-  LowValenceResult result;
-};
+using Phase1 = verify::PhaseRun<LowValenceResult>;
 
 Phase1 run(const TriangleSoup& input) {
-  Mesh mesh = to_openmesh(input);
-  Phase1 r;
-  r.result = remove_low_valence(mesh);
-  r.output = to_soup(mesh);
-  return r;
+  return verify::run_phase(input, [](Mesh& mesh) { return remove_low_valence(mesh); });
 }
 
 // Everything the phase promises, as one predicate for the fixed cases and the properties alike.
 std::string violation(const TriangleSoup& input, const Phase1& r) {
-  const ValidationReport report = validate(r.output);
-  if (!report.valid) return "invalid output: " + (report.problems.empty() ? "" : report.problems.front());
-  if (euler_characteristic(r.output) != euler_characteristic(input)) return "Euler characteristic changed";
+  if (std::string problem = verify::validity_or_euler_violation(input, r.output); !problem.empty()) return problem;
   const std::vector<int> before = valences(input);
   const std::vector<int> after = valences(r.output);
   for (std::size_t i = 0; i < after.size(); ++i) {
@@ -205,21 +178,21 @@ TEST(LowValence, ZeroErrorCheckRejectsAnyDeparture) {
 }
 
 RC_GTEST_PROP(LowValence, ZeroErrorAndNoLowValenceOnClosedMeshes, ()) {
-  const TriangleSoup input = *rc::gen::resize(size(60), verify::closed_mesh());
+  const TriangleSoup input = *rc::gen::resize(property_size(60), verify::closed_mesh());
   const Phase1 r = run(input);
   RC_TAG(r.result.valence3_replaced > 0, r.result.valence4_replaced > 0);
   RC_ASSERT(violation(input, r) == "");
 }
 
 RC_GTEST_PROP(LowValence, ZeroErrorAndNoLowValenceOnStressMeshes, ()) {
-  const TriangleSoup input = *rc::gen::resize(size(60), verify::stress_mesh());
+  const TriangleSoup input = *rc::gen::resize(property_size(60), verify::stress_mesh());
   const Phase1 r = run(input);
   RC_TAG(r.result.valence3_replaced > 0, r.result.valence4_replaced > 0);
   RC_ASSERT(violation(input, r) == "");
 }
 
 RC_GTEST_PROP(LowValence, Deterministic, ()) {
-  const TriangleSoup input = *rc::gen::resize(size(30), verify::any_mesh());
+  const TriangleSoup input = *rc::gen::resize(property_size(30), verify::any_mesh());
   RC_ASSERT(run(input).output == run(input).output);
 }
 

@@ -12,26 +12,16 @@
 #include "core/validate.hpp"
 #include "reference/subdivide.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
+#include "verify/support/mesh_invariants.hpp"
 
 namespace mesh567::reference {
 namespace {
 
-// Property sizes: small by default (the whole suite runs in seconds), the generators' maximum when soaking.
-#ifdef MESH567_SOAK
-constexpr int size(int) { return 100; }
-#else
-constexpr int size(int n) { return n; }
-#endif
+using verify::euler_characteristic;
+using verify::one_rings;
+using verify::property_size;
 
 using Edge = std::pair<VertexIndex, VertexIndex>;
-
-std::vector<std::set<VertexIndex>> rings(const TriangleSoup& soup) {
-  std::vector<std::set<VertexIndex>> n(soup.positions.size());
-  for (const Triangle& t : soup.triangles) {
-    for (std::size_t k = 0; k < 3; ++k) n[t[k]].insert(t[(k + 1) % 3]);
-  }
-  return n;
-}
 
 std::vector<Edge> sorted_edges(const TriangleSoup& soup) {
   std::set<Edge> edges;
@@ -50,11 +40,7 @@ std::string violation(const TriangleSoup& input, const TriangleSoup& output) {
   const std::size_t e = edges.size(), f = input.triangles.size();
   if (output.triangles.size() != 9 * f) return "not 9F faces";
   if (output.positions.size() != v + 2 * e + f) return "not V + 2E + F vertices";
-  if (static_cast<long>(v) - static_cast<long>(e) + static_cast<long>(f) !=
-      static_cast<long>(output.positions.size()) - static_cast<long>(sorted_edges(output).size()) +
-          static_cast<long>(output.triangles.size())) {
-    return "Euler characteristic changed";
-  }
+  if (euler_characteristic(output) != euler_characteristic(input)) return "Euler characteristic changed";
   // Positions in the stated order: edge points by ascending (min, max), the one near min first, then
   // face centres by ascending rotated triple.
   const auto third = [](const Vec3& near, const Vec3& far) {
@@ -73,8 +59,8 @@ std::string violation(const TriangleSoup& input, const TriangleSoup& output) {
     expected.push_back({(a.x + b.x + c.x) / 3.0, (a.y + b.y + c.y) / 3.0, (a.z + b.z + c.z) / 3.0});
   }
   if (expected != output.positions) return "positions differ from the stated formulas or order";
-  const auto before = rings(input);
-  const auto after = rings(output);
+  const auto before = one_rings(input);
+  const auto after = one_rings(output);
   std::vector<int> owners(output.positions.size(), 0);
   for (std::size_t i = 0; i < v; ++i) {
     if (after[i].size() != before[i].size()) return "original vertex " + std::to_string(i) + " changed valence";
@@ -91,10 +77,9 @@ std::string violation(const TriangleSoup& input, const TriangleSoup& output) {
 }
 
 TriangleSoup subdivided(const TriangleSoup& input, SubdivideResult* result = nullptr) {
-  Mesh mesh = to_openmesh(input);
-  const SubdivideResult r = subdivide_1_to_9(mesh, {.force = true});
-  if (result != nullptr) *result = r;
-  return to_soup(mesh);
+  const auto run = verify::run_phase(input, [](Mesh& mesh) { return subdivide_1_to_9(mesh, {.force = true}); });
+  if (result != nullptr) *result = run.result;
+  return run.output;
 }
 
 TEST(Subdivide, FixedMeshes) {
@@ -126,12 +111,12 @@ TEST(Subdivide, SkippedExactlyWhenNoVertexExceedsValenceSeven) {
 }
 
 RC_GTEST_PROP(Subdivide, NineToOneWithPrivateValenceSixRings, ()) {
-  const TriangleSoup input = *rc::gen::resize(size(40), verify::any_mesh());
+  const TriangleSoup input = *rc::gen::resize(property_size(40), verify::any_mesh());
   RC_ASSERT(violation(input, subdivided(input)) == "");
 }
 
 RC_GTEST_PROP(Subdivide, Deterministic, ()) {
-  const TriangleSoup input = *rc::gen::resize(size(30), verify::any_mesh());
+  const TriangleSoup input = *rc::gen::resize(property_size(30), verify::any_mesh());
   RC_ASSERT(subdivided(input) == subdivided(input));
 }
 
