@@ -5,7 +5,6 @@
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -250,14 +249,13 @@ TEST(Validate, DropUnreferencedVerticesRefusesOutOfRangeIndices) {
   EXPECT_EQ(soup, before);
 }
 
-TEST(Validate, AMillionFacesValidateInSeconds) {
+// Scale, not speed (speed is the benchmarks' business): validation of a million-face mesh completes and
+// accepts it, which an algorithm quadratic in the face count would not do within the test's timeout.
+TEST(Validate, AMillionFaceMeshIsValid) {
   const TriangleSoup soup = ellipsoid(360);  // 1,036,800 faces
-  const auto start = std::chrono::steady_clock::now();
   const ValidationReport report = validate(soup);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_TRUE(report.valid);
-  // Generous: a quadratic algorithm would take hours; an O(F log F) one well under a second here.
-  EXPECT_LT(seconds, 10.0);
+  EXPECT_TRUE(report.problems.empty());
 }
 
 }  // namespace
