@@ -48,8 +48,8 @@ std::uint64_t FaceCollector::finish(TriangleSoup& soup, std::uint64_t max_triang
       }
     }
     if (soup.triangles.size() + (corners.size() - 2) > max_triangles) {
-      fail(face, "the mesh has more than " + std::to_string(max_triangles) +
-                     " triangles, the limit (ReadOptions::max_faces)");
+      fail(face, "splitting polygons into triangles gives more than the face limit of " +
+                     std::to_string(max_triangles));
     }
     if (corners.size() == 3) {
       soup.triangles.push_back({corners[0], corners[1], corners[2]});

@@ -10,6 +10,7 @@
 #include "core/io/read_off.hpp"
 #include "core/io/read_ply.hpp"
 #include "core/io/read_stl.hpp"
+#include "core/io/text_lines.hpp"
 #include "core/weld.hpp"
 
 namespace mesh567 {
@@ -51,6 +52,35 @@ std::string read_whole_file(const std::filesystem::path& path, const std::string
   return bytes;
 }
 
+//! Reads OBJ or OFF. These are text, and a file that fails to read as one while its start is not text
+//! (an image, a binary mesh under a text format's name) is best told so: the reader's own complaint
+//! would be about unknown statements or a missing keyword. Only then is the start looked at, so a text
+//! file with a Latin-1 comment still reads, and an error on a later line than that byte is reported as it is.
+template <class Reader>
+ReadReport read_text(std::string_view bytes, const char* format, const std::string& name, const ReadOptions& options,
+                     Reader reader) {
+  const auto not_text = [&](std::optional<std::uint64_t> error_line) {
+    const std::optional<std::size_t> at = io::first_non_text_byte(bytes);
+    if (!at || (error_line && io::line_at(bytes, *at) < *error_line)) {
+      return;
+    }
+    throw InputError({name, io::line_at(bytes, *at), std::nullopt},
+                     std::string("not a text ") + format + " file (byte " + std::to_string(*at) + " is 0x" +
+                         io::hex_byte(static_cast<unsigned char>(bytes[*at])) + ")");
+  };
+  ReadReport report;
+  try {
+    report = reader(bytes, name, options);
+  } catch (const InputError& error) {
+    not_text(error.where().line.value_or(1));
+    throw;
+  }
+  if (report.soup.triangles.empty()) {
+    not_text(std::nullopt);
+  }
+  return report;
+}
+
 }  // namespace
 
 ReadReport read_mesh(const std::filesystem::path& path, const ReadOptions& options) {
@@ -67,8 +97,8 @@ ReadReport read_mesh_from_bytes(std::string_view bytes, MeshFormat format, const
                                 const ReadOptions& options) {
   ReadReport report;
   switch (format) {
-    case MeshFormat::obj: report = io::read_obj(bytes, name, options); break;
-    case MeshFormat::off: report = io::read_off(bytes, name, options); break;
+    case MeshFormat::obj: report = read_text(bytes, "OBJ", name, options, io::read_obj); break;
+    case MeshFormat::off: report = read_text(bytes, "OFF", name, options, io::read_off); break;
     case MeshFormat::ply: report = io::read_ply(bytes, name, options); break;
     case MeshFormat::stl: report = io::read_stl(bytes, name, options); break;
   }

@@ -37,7 +37,9 @@ ReadReport read_mesh(const std::filesystem::path& path, const ReadOptions& optio
 //! finite positions, every index below positions.size(), and colors empty or one per vertex; it is not
 //! otherwise validated (see validate.hpp). Throws InputError for malformed, truncated or empty input,
 //! declared counts that the input is too small to hold or that exceed options.max_faces, and NaN or
-//! infinite coordinates.
+//! infinite coordinates. An OBJ or OFF input with a NUL or invalid UTF-8 in its first kilobyte that has no
+//! faces, or fails on that byte's line or before, is reported as "not a text OBJ file (byte N is 0xNN)" on
+//! that byte's line.
 ReadReport read_mesh_from_bytes(std::string_view bytes, MeshFormat format, const std::string& name,
                                 const ReadOptions& options = {});
 

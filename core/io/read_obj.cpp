@@ -117,8 +117,7 @@ class ObjParser {
       corners_.push_back(corner(token, line));
     }
     if (faces_.size() >= options_.max_faces) {
-      fail(line, "the mesh has more than " + std::to_string(options_.max_faces) +
-                     " faces, the limit (ReadOptions::max_faces)");
+      fail(line, "the mesh has more faces than the face limit of " + std::to_string(options_.max_faces));
     }
     faces_.add(corners_, line);
   }

@@ -1,9 +1,10 @@
 #include "core/io/read_off.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
-#include <span>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "core/input_error.hpp"
@@ -63,7 +64,8 @@ class OffParser {
         return text;
       }
     }
-    fail(lines_.line(), "file ends where " + expected() + " should be");
+    // An empty file has no line to name, but its end is on line 1 as far as a reader of it can tell.
+    fail(std::max<std::uint64_t>(lines_.line(), 1), "file ends where " + expected() + " should be");
   }
 
   Header keyword(std::string_view word, std::uint64_t line) const {
@@ -109,8 +111,8 @@ class OffParser {
       fail(line, std::to_string(vertex_count_) + " vertices are more than 32-bit indices can address");
     }
     if (face_count_ > options_.max_faces) {
-      fail(line, "the header declares " + std::to_string(face_count_) + " faces, more than the limit of " +
-                     std::to_string(options_.max_faces) + " (ReadOptions::max_faces)");
+      fail(line, "the header declares " + std::to_string(face_count_) + " faces, more than the face limit of " +
+                     std::to_string(options_.max_faces));
     }
     // A vertex is at least 3 tokens and a face at least 4 ("3 i j k").
     const std::uint64_t left = bytes_.size() - lines_.offset();

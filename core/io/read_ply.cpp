@@ -431,8 +431,7 @@ class HeaderParser {
     }
     if (element.count > options_.max_faces) {
       fail(element.line, "the header declares " + std::to_string(element.count) +
-                             " faces, more than the limit of " + std::to_string(options_.max_faces) +
-                             " (ReadOptions::max_faces)");
+                             " faces, more than the face limit of " + std::to_string(options_.max_faces));
     }
   }
 

@@ -129,8 +129,7 @@ class AsciiStlParser {
     expect("outer");
     expect("loop");
     if (soup.triangles.size() >= options_.max_faces) {
-      fail("the mesh has more than " + std::to_string(options_.max_faces) +
-           " triangles, the limit (ReadOptions::max_faces)");
+      fail("the mesh has more triangles than the face limit of " + std::to_string(options_.max_faces));
     }
     for (int corner = 0; corner < 3; ++corner) {
       const std::string_view keyword = take("'vertex'");
@@ -170,8 +169,8 @@ ReadReport read_stl(std::string_view bytes, const std::string& name, const ReadO
     if (kHeaderBytes + kTriangleBytes * count == bytes.size()) {
       if (count > options.max_faces) {
         throw InputError({name, std::nullopt, 80}, "the header declares " + std::to_string(count) +
-                                                       " triangles, more than the limit of " +
-                                                       std::to_string(options.max_faces) + " (ReadOptions::max_faces)");
+                                                       " triangles, more than the face limit of " +
+                                                       std::to_string(options.max_faces));
       }
       if (3 * count > std::uint64_t{std::numeric_limits<VertexIndex>::max()}) {
         throw InputError({name, std::nullopt, 80}, std::to_string(count) +
@@ -181,7 +180,17 @@ ReadReport read_stl(std::string_view bytes, const std::string& name, const ReadO
     }
   }
   if (starts_with_solid(bytes)) {
-    return AsciiStlParser(bytes, name, options).parse();
+    try {
+      return AsciiStlParser(bytes, name, options).parse();
+    } catch (const InputError& error) {
+      // Some exporters start a binary header with "solid". When such a file fails as ASCII no later than
+      // its first byte that is not text, and is long enough for a header, the binary reading says what is
+      // wrong with it.
+      const std::optional<std::size_t> at = first_non_text_byte(bytes);
+      if (!at || bytes.size() < kHeaderBytes || line_at(bytes, *at) < error.where().line.value_or(1)) {
+        throw;
+      }
+    }
   }
   if (bytes.size() < kHeaderBytes) {
     throw InputError({name, std::nullopt, 0}, "not an STL file: it does not start with 'solid' and is shorter "

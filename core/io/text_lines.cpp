@@ -1,5 +1,6 @@
 #include "core/io/text_lines.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -95,17 +96,21 @@ std::optional<std::int64_t> parse_int64(std::string_view token) noexcept {
   return value;
 }
 
+std::string hex_byte(unsigned char byte) {
+  constexpr std::string_view kHex = "0123456789abcdef";
+  return {kHex[byte >> 4U], kHex[byte & 0xfU]};
+}
+
 std::string quoted(std::string_view token) {
   constexpr std::size_t kShown = 40;
-  constexpr std::string_view kHex = "0123456789abcdef";
   std::string text = "'";
-  // Control bytes would garble a terminal; they are shown as \xNN instead.
+  // Control bytes would garble a terminal, and bytes from 0x80 up are invalid UTF-8 on their own (and cut
+  // at kShown even when valid); all are shown as \xNN instead.
   for (const char c : token.substr(0, kShown)) {
     const auto byte = static_cast<unsigned char>(c);
-    if (byte < 0x20U || byte == 0x7fU) {
+    if (byte < 0x20U || byte >= 0x7fU) {
       text += "\\x";
-      text += kHex[byte >> 4U];
-      text += kHex[byte & 0xfU];
+      text += hex_byte(byte);
     } else {
       text += c;
     }
@@ -114,6 +119,57 @@ std::string quoted(std::string_view token) {
     text += "...";
   }
   return text + "'";
+}
+
+std::uint64_t line_at(std::string_view bytes, std::size_t offset) noexcept {
+  const std::string_view before = bytes.substr(0, offset);
+  return 1 + static_cast<std::uint64_t>(std::count(before.begin(), before.end(), '\n'));
+}
+
+std::optional<std::size_t> first_non_text_byte(std::string_view bytes) noexcept {
+  const std::size_t end = std::min(bytes.size(), kTextSniffBytes);
+  std::size_t i = 0;
+  while (i < end) {
+    const auto lead = static_cast<unsigned char>(bytes[i]);
+    if (lead == 0) {
+      return i;
+    }
+    if (lead < 0x80U) {
+      ++i;
+      continue;
+    }
+    // The ranges of RFC 3629: no overlong forms, no surrogates, nothing above U+10FFFF.
+    std::size_t length = 0;
+    unsigned second_low = 0x80U;
+    unsigned second_high = 0xbfU;
+    if (lead >= 0xc2U && lead <= 0xdfU) {
+      length = 2;
+    } else if (lead >= 0xe0U && lead <= 0xefU) {
+      length = 3;
+      second_low = lead == 0xe0U ? 0xa0U : 0x80U;
+      second_high = lead == 0xedU ? 0x9fU : 0xbfU;
+    } else if (lead >= 0xf0U && lead <= 0xf4U) {
+      length = 4;
+      second_low = lead == 0xf0U ? 0x90U : 0x80U;
+      second_high = lead == 0xf4U ? 0x8fU : 0xbfU;
+    } else {
+      return i;
+    }
+    for (std::size_t k = 1; k < length; ++k) {
+      if (i + k >= bytes.size()) {
+        return i;
+      }
+      if (i + k >= end) {
+        return std::nullopt;
+      }
+      const auto next = static_cast<unsigned char>(bytes[i + k]);
+      if (next < (k == 1 ? second_low : 0x80U) || next > (k == 1 ? second_high : 0xbfU)) {
+        return i;
+      }
+    }
+    i += length;
+  }
+  return std::nullopt;
 }
 
 }  // namespace mesh567::io

@@ -62,7 +62,22 @@ std::optional<double> parse_finite_double(std::string_view token) noexcept;
 //! Parses the whole token as a signed 64-bit decimal integer (a leading '+' is allowed).
 std::optional<std::int64_t> parse_int64(std::string_view token) noexcept;
 
-//! The token in single quotes for an error message, cut to a readable length, control bytes as \xNN.
+//! The token in single quotes for an error message, cut to a readable length, with control bytes and bytes
+//! from 0x80 up as \xNN: the message is then plain ASCII whatever the file holds.
 std::string quoted(std::string_view token);
+
+//! How far first_non_text_byte looks: a text file shows itself within its first kilobyte.
+constexpr std::size_t kTextSniffBytes = 1024;
+
+//! The offset of the first NUL or byte that does not belong to valid UTF-8 among the first kTextSniffBytes
+//! bytes (a character cut by that limit counts as valid, one cut by the end of the buffer does not), or
+//! nullopt when they are text.
+std::optional<std::size_t> first_non_text_byte(std::string_view bytes) noexcept;
+
+//! The 1-based line holding byte `offset` of `bytes`. O(offset).
+std::uint64_t line_at(std::string_view bytes, std::size_t offset) noexcept;
+
+//! Two lower-case hex digits for an error message ("89" for 0x89).
+std::string hex_byte(unsigned char byte);
 
 }  // namespace mesh567::io

@@ -15,7 +15,10 @@ namespace mesh567 {
 //! strictly convex there and no other corner at a different position lies in or on its triangle.
 //! Returns false, leaving `out` as it was, when the Newell normal is zero or no ear can be found (a
 //! degenerate or self-overlapping polygon). Indices must be valid for `positions` (not checked).
-//! O(n^2) for n corners in the worst case, O(n * r) with r reflex corners in the usual one.
+//! An ear test looks only at the r reflex corners, and a failed one is repeated only when the corner's
+//! neighbours change or the reflex corner inside its triangle turns convex: O(n log n) for a convex polygon
+//! of n corners, O(n * r) for the usual one; at worst O(n * r^2) for a simple polygon and O(n^2 * r) for a
+//! self-overlapping one. O(n) memory.
 bool triangulate_polygon(std::span<const Vec3> positions, std::span<const VertexIndex> corners,
                          std::vector<Triangle>& out);
 

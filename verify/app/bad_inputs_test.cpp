@@ -137,9 +137,10 @@ const std::vector<Row> kRows = {
     // --- OBJ ---
     {"obj_empty.obj", U, "", {"the file contains no faces"}},
     {"obj_vertices_only.obj", U, "", {"the file contains no faces"}},
-    // OBJ ignores statements it does not know, so text or binary garbage reads as a file without faces.
+    // OBJ ignores statements it does not know, so text garbage reads as a file without faces; binary garbage
+    // is named as such, with the first byte that is not text.
     {"obj_text_garbage.obj", U, "", {"the file contains no faces"}},
-    {"obj_binary_garbage.obj", U, "", {"the file contains no faces"}},
+    {"obj_binary_garbage.obj", U, ":1", {"not a text OBJ file (byte 0 is 0x89)"}},
     {"obj_truncated_vertex.obj", U, ":3", {"vertex has 2 coordinates", "'v' needs x y z"}},
     {"obj_truncated_face.obj", U, ":7", {"face has 2 vertices", "a face needs at least 3"}},
     {"obj_index_out_of_range.obj", U, ":7", {"face refers to vertex 9 but the file has 4 vertices"}},
@@ -152,11 +153,10 @@ const std::vector<Row> kRows = {
     {"obj_collinear_quad.obj", U, ":6", {"face with 4 vertices cannot be triangulated"}},
     {"obj_open.obj", I, "", {"edge (0, 2) is on the boundary", "face 0 (0, 2, 1)", "not closed"}},
     {"obj_unwelded_soup.obj", I, "", {"is on the boundary", "vertices 0 and 3 have exactly the same position", "--weld"}},
-    {"octahedron_8_faces.obj", U, ":14", {"more than 7 faces"}, "--max-faces 7"},
+    {"octahedron_8_faces.obj", U, ":14", {"the mesh has more faces than the face limit of 7"}, "--max-faces 7"},
     // --- OFF ---
-    // Line 0 is a known bug (KnownBug.DISABLED_EmptyOffIsNotReportedAtLineZero): update this row with the fix.
-    {"off_empty.off", U, ":0", {"file ends where the OFF header keyword should be"}},
-    {"off_binary_garbage.off", U, ":1", {"expected the keyword OFF", "found '"}},
+    {"off_empty.off", U, ":1", {"file ends where the OFF header keyword should be"}},
+    {"off_binary_garbage.off", U, ":1", {"not a text OFF file (byte 0 is 0x89)"}},
     {"off_bad_keyword.off", U, ":1", {"expected the keyword OFF", "found 'OFX'"}},
     {"off_negative_count.off", U, ":2", {"non-negative integers", "found '-4'"}},
     {"off_missing_face_count.off", U, ":2", {"found only 1 number"}},
@@ -166,7 +166,7 @@ const std::vector<Row> kRows = {
     {"off_wrong_face_count.off", U, ":11", {"file ends where face 4 of 5 should be"}},
     {"off_face_lists_too_few.off", U, ":8", {"face declares 3 vertices but lists 2"}},
     {"off_declares_1e9_vertices.off", U, ":2", {"declares 1000000000 vertices", "only 26 bytes follow"}},
-    {"off_declares_1e9_faces.off", U, ":2", {"declares 1000000000 faces, more than the limit of 50000000"}},
+    {"off_declares_1e9_faces.off", U, ":2", {"declares 1000000000 faces, more than the face limit of 50000000"}},
     {"off_index_out_of_range.off", U, ":9", {"face refers to vertex 4 but the file has 4 vertices"}},
     {"off_index_negative.off", U, ":8", {"face refers to vertex -1"}},
     {"off_nan_coordinate.off", U, ":5", {"expected a finite number for the vertex's z, found 'NaN'"}},
@@ -179,7 +179,7 @@ const std::vector<Row> kRows = {
     {"off_repeated_vertex_face.off", I, "", {"face 4 (0, 0, 1) repeats vertex 0"}},
     {"off_bow_tie_vertex.off", I, "", {"vertex 0 is non-manifold", "2 separate fans"}},
     {"off_three_faces_on_edge.off", I, "", {"edge (0, 1) is shared by 3 faces (0, 3, 6)"}},
-    {"octahedron_8_faces.off", U, ":2", {"declares 8 faces, more than the limit of 7"}, "--max-faces 7"},
+    {"octahedron_8_faces.off", U, ":2", {"declares 8 faces, more than the face limit of 7"}, "--max-faces 7"},
     // --- PLY, header and ascii body ---
     {"ply_empty.ply", U, ":1", {"not a PLY file"}},
     {"ply_binary_garbage.ply", U, ":1", {"not a PLY file"}},
@@ -197,7 +197,7 @@ const std::vector<Row> kRows = {
     {"ply_ascii_index_out_of_range.ply", U, ":16", {"face refers to vertex 9 but the file has 4 vertices"}},
     {"ply_ascii_index_negative.ply", U, ":15", {"vertex index -3 in element 'face' entry 1 of 4 is out of range"}},
     {"ply_ascii_list_count_too_big_for_uchar.ply", U, ":16", {"the vertex count of element 'face' entry 2 of 4", "'300'"}},
-    {"octahedron_8_faces.ply", U, ":7", {"declares 8 faces, more than the limit of 7"}, "--max-faces 7"},
+    {"octahedron_8_faces.ply", U, ":7", {"declares 8 faces, more than the face limit of 7"}, "--max-faces 7"},
     // --- PLY, binary bodies: places are byte offsets, except header-level checks of the declared sizes ---
     {"ply_binle_truncated.ply", U, ":7", {"element 'face' declares 4 entries", "need at least 100 bytes", "only 90"}},
     {"ply_binle_list_count_past_end.ply", U, ": byte 267", {"file ends inside element 'face' entry 1 of 4"}},
@@ -217,15 +217,15 @@ const std::vector<Row> kRows = {
     {"stl_ascii_nan_coordinate.stl", U, ":5", {"expected a finite number for the vertex's y, found 'nan'"}},
     {"stl_ascii_all_degenerate.stl", U, "", {"all 1 faces collapsed when coincident vertices were merged"}},
     {"stl_ascii_open.stl", I, "", {"edge (1, 2) is on the boundary", "not closed"}},
-    {"octahedron_8_faces_ascii.stl", U, ":52", {"more than 7 triangles"}, "--max-faces 7"},
+    {"octahedron_8_faces_ascii.stl", U, ":52", {"the mesh has more triangles than the face limit of 7"}, "--max-faces 7"},
     {"stl_binary_truncated.stl", U, ": byte 80", {"declares 4 triangles, which need 284 bytes, but the file has 234"}},
-    // A binary header starting with "solid" makes the file look like ASCII STL once its size does not match
-    // its count; the message is then about ASCII keywords (reported to the reader's owner).
-    {"stl_binary_solid_header_truncated.stl", U, ":1", {"file ends where 'facet' or 'endsolid' should be"}},
+    // A binary header starting with "solid" makes the file look like ASCII STL; since it is not text, the
+    // message is the binary reading's: its size does not match its count.
+    {"stl_binary_solid_header_truncated.stl", U, ": byte 80", {"declares 4 triangles, which need 284 bytes, but the file has 234"}},
     {"stl_binary_nan_coordinate.stl", U, ": byte 162", {"triangle 1 has a coordinate that is not a finite number"}},
     {"stl_binary_declares_1e9_triangles.stl", U, ": byte 80",
      {"declares 1000000000 triangles, which need 50000000084 bytes, but the file has 84"}},
-    {"octahedron_8_faces_binary.stl", U, ": byte 80", {"declares 8 triangles, more than the limit of 7"}, "--max-faces 7"},
+    {"octahedron_8_faces_binary.stl", U, ": byte 80", {"declares 8 triangles, more than the face limit of 7"}, "--max-faces 7"},
 };
 
 class BadInput : public ::testing::TestWithParam<Row> {};
@@ -293,6 +293,15 @@ TEST(BadInputCatalogue, FaceLimitRowsAreGoodMeshesUnderTheLimit) {
     ASSERT_EQ(r.exit_code, 0) << row.file << ": " << r.err;
     EXPECT_EQ(nlohmann::json::parse(r.out)["valid"], true) << row.file;
   }
+}
+
+// Lines are numbered from 1, so even the end of an empty file is on line 1, never line 0.
+TEST(BadInputCatalogue, EmptyOffIsNotReportedAtLineZero) {
+  const Scratch scratch;
+  const std::string input = (kCatalogue / "off_empty.off").string();
+  const CommandResult r = scratch.run("stats " + input);
+  EXPECT_EQ(r.err.find(input + ":0:"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.rfind("error: " + input + ":1: ", 0), 0u) << r.err;
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -493,14 +502,6 @@ TEST(OutputFailure, FailedStatsJsonWithForceKeepsTheInput) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   std::ifstream original(kSample, std::ios::binary), kept(input, std::ios::binary);
   EXPECT_TRUE(std::equal(std::istreambuf_iterator<char>(original), {}, std::istreambuf_iterator<char>(kept)));
-}
-
-// BUG: lines are numbered from 1, but an empty OFF file is reported at line 0 ("off_empty.off:0: ...").
-TEST(KnownBug, DISABLED_EmptyOffIsNotReportedAtLineZero) {
-  const Scratch scratch;
-  const std::string input = (kCatalogue / "off_empty.off").string();
-  const CommandResult r = scratch.run("stats " + input);
-  EXPECT_EQ(r.err.find(input + ":0:"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -106,6 +106,9 @@ TEST(ReadOffErrors, BadKeyword) {
   EXPECT_EQ(error_of("OF\n3 1 0\n"), "m.off:1: expected the keyword OFF (or COFF, NOFF, STOFF...), found 'OF'");
   EXPECT_EQ(error_of("4OFF\n"), "m.off:1: '4OFF' (vertices of other than 3 dimensions) is not supported");
   EXPECT_EQ(error_of("# only a comment\n"), "m.off:1: file ends where the OFF header keyword should be");
+  // Lines are numbered from 1: the end of an empty file is on line 1 too.
+  EXPECT_EQ(error_of(""), "m.off:1: file ends where the OFF header keyword should be");
+  EXPECT_EQ(error_of("\x89PNG\r\n"), "m.off:1: not a text OFF file (byte 0 is 0x89)");
 }
 
 TEST(ReadOffErrors, BadCounts) {
@@ -129,7 +132,7 @@ TEST(ReadOffErrors, MoreFacesThanTheLimit) {
   ReadOptions options;
   options.max_faces = 3;
   EXPECT_EQ(error_of(kTetrahedron, options),
-            "m.off:2: the header declares 4 faces, more than the limit of 3 (ReadOptions::max_faces)");
+            "m.off:2: the header declares 4 faces, more than the face limit of 3");
 }
 
 TEST(ReadOffErrors, Truncated) {

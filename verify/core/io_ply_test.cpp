@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <bit>
-#include <chrono>
 #include <cstring>
 #include <string>
 
@@ -187,7 +186,7 @@ TEST(ReadPlyErrors, CountsTooLargeForTheFileAreRejectedBeforeAllocating) {
   ReadOptions options;
   options.max_faces = 0;
   EXPECT_EQ(error_of(kAsciiHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", options),
-            "m.ply:7: the header declares 1 faces, more than the limit of 0 (ReadOptions::max_faces)");
+            "m.ply:7: the header declares 1 faces, more than the face limit of 0");
 }
 
 TEST(ReadPlyErrors, AsciiBodyProblemsNameTheLine) {
@@ -259,14 +258,13 @@ TEST(ReadPlyErrors, TruncatedBinary) {
             "m.ply: byte " + std::to_string(at) + ": file ends inside element 'face' entry 1 of 2");
 }
 
-TEST(ReadPly, ElementWithoutPropertiesTakesNoTimeHoweverManyEntriesItDeclares) {
-  const auto start = std::chrono::steady_clock::now();
+// Skipping 10^18 property-less entries one by one would never finish: ctest's timeout catches that.
+TEST(ReadPly, ElementWithoutPropertiesIsSkippedHoweverManyEntriesItDeclares) {
   const ReadReport report = read(
       "ply\nformat binary_little_endian 1.0\nelement nothing 1000000000000000000\n" +
       binary_triangle_header(1).substr(std::string("ply\nformat binary_little_endian 1.0\n").size()) +
       binary_triangle_vertices() + std::string("\x03\0\0\0\0\x01\0\0\0\x02\0\0\0", 13));
   EXPECT_EQ(report.soup.triangles.size(), 1U);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
 }
 
 TEST(ReadPlyErrors, HugeListCountIsTruncationNotAnAllocation) {

@@ -112,6 +112,17 @@ TEST(ReadStlErrors, BinarySizeDoesNotMatchTheCount) {
                               "the 84-byte header of a binary STL");
 }
 
+// A binary header that starts with "solid" makes the file look like ASCII; when its size does not match
+// its count either, the bytes that are not text say that the binary reading's message is the one to give.
+TEST(ReadStlErrors, TruncatedBinaryWithSolidHeaderIsReportedAsBinary) {
+  std::string bytes = binary_stl(kSquare, "solid by a careless tool");
+  bytes.pop_back();
+  EXPECT_EQ(error_of(bytes), "m.stl: byte 80: binary STL header declares 2 triangles, which need 184 bytes, but the "
+                             "file has 183");
+  EXPECT_EQ(error_of("solid x\nfacet normal 0 0 0\nouter loop\nvertex 0 0 \xe9\n"),
+            "m.stl:4: expected a finite number for the vertex's z, found '\\xe9'");
+}
+
 TEST(ReadStlErrors, BinaryNanCoordinateNamesTheByte) {
   EXPECT_EQ(error_of(binary_stl({{{{0, 0, 0}, {1, std::numeric_limits<double>::infinity(), 0}, {0, 1, 0}}}})),
             "m.stl: byte 112: triangle 0 has a coordinate that is not a finite number");
@@ -123,9 +134,9 @@ TEST(ReadStlErrors, BinaryMoreTrianglesThanTheLimit) {
   ReadOptions options;
   options.max_faces = 1;
   EXPECT_EQ(error_of(binary_stl(kSquare), options),
-            "m.stl: byte 80: the header declares 2 triangles, more than the limit of 1 (ReadOptions::max_faces)");
+            "m.stl: byte 80: the header declares 2 triangles, more than the face limit of 1");
   EXPECT_EQ(error_of(kAsciiSquare, options),
-            "m.stl:10: the mesh has more than 1 triangles, the limit (ReadOptions::max_faces)");
+            "m.stl:10: the mesh has more triangles than the face limit of 1");
 }
 
 TEST(ReadStlErrors, AsciiProblemsNameTheLine) {

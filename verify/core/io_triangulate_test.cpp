@@ -56,6 +56,33 @@ TEST(TriangulatePolygon, RefusesDegenerateAndSelfOverlappingPolygons) {
   EXPECT_EQ(triangles, (std::vector<Triangle>{{7, 7, 7}})) << "a refusal must leave the output as it was";
 }
 
+// Every corner of a convex polygon is an ear and none is reflex, so ear tests cost nothing: 100,000
+// corners (a 4 MB OBJ face) must triangulate as quickly as they read.
+TEST(TriangulatePolygon, HundredThousandCornerConvexPolygon) {
+  constexpr std::size_t n = 100'000;
+  std::vector<Vec3> points;
+  double polygon_area = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double angle = 2.0 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(n);
+    points.push_back({1000.0 * std::cos(angle), 1000.0 * std::sin(angle), 0.0});
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    polygon_area += area_z({0, 0, 0}, points[i], points[(i + 1) % n]);
+  }
+  std::vector<Triangle> triangles;
+  ASSERT_TRUE(triangulate_polygon(points, iota_corners(n), triangles));
+  ASSERT_EQ(triangles.size(), n - 2);
+  double total = 0.0;
+  std::vector<int> uses(n, 0);
+  for (const Triangle& t : triangles) {
+    ASSERT_TRUE(t[0] < n && t[1] < n && t[2] < n && t[0] != t[1] && t[1] != t[2] && t[0] != t[2]);
+    total += area_z(points[t[0]], points[t[1]], points[t[2]]);
+    for (const VertexIndex corner : t) ++uses[corner];
+  }
+  EXPECT_NEAR(total, polygon_area, 1e-9 * polygon_area);
+  EXPECT_TRUE(std::ranges::all_of(uses, [](int u) { return u >= 1; })) << "every corner is in a triangle";
+}
+
 // Star-shaped polygons with random radii: always simple, often concave. Their triangles must number n - 2,
 // all be counter-clockwise, use only polygon corners, and cover exactly the polygon's area.
 RC_GTEST_PROP(TriangulatePolygon, StarPolygonsAreTiledExactly, ()) {

@@ -1,0 +1,194 @@
+// libFuzzer target: the whole reference pipeline on any closed mesh an OBJ file can hold, checking the
+// theorem it promises. The input is OBJ text followed by kOptionBytes bytes that choose the options, so
+// that every run replays exactly. A mesh that does not read, is not valid or has more than kMaxFaces faces
+// is skipped; on one that is, a broken promise traps:
+//  - reference::remesh throws std::invalid_argument (validate() accepted its input);
+//  - the output is not valid (validate), or its valences are not >= 5 after low-valence removal and in
+//    5..7 after high-valence removal and every later stage;
+//  - the number of components, their genera or the Euler characteristic changed;
+//  - decimation added faces or removed an odd number, or its stop reason disagrees with the target
+//    (target_reached with more faces than the target, no_flip_possible with at most as many);
+//  - the stop reason, the stage reports or the final face count disagree with the options;
+//  - two runs on the same input and options differ (checked for inputs that ask for it).
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/input_error.hpp"
+#include "core/io/read_mesh.hpp"
+#include "core/mesh_stats.hpp"
+#include "core/remesh_options.hpp"
+#include "core/validate.hpp"
+#include "reference/remesh.hpp"
+
+namespace {
+
+using mesh567::RemeshOptions;
+using mesh567::Stage;
+using mesh567::TriangleSoup;
+
+//! Enough for every pattern and several components; larger inputs only slow the search down.
+constexpr std::size_t kMaxFaces = 2000;
+constexpr std::size_t kMaxInputBytes = 64 * 1024;
+//! Test mode checks every invariant after every mutation, O(E) each: only on small meshes.
+constexpr std::size_t kMaxCheckedFaces = 300;
+constexpr std::size_t kOptionBytes = 7;
+
+void require(bool condition) {
+  if (!condition) {
+    __builtin_trap();
+  }
+}
+
+//! Byte 0: target faces as a multiple (in 64ths) of the input's, 255 for none. Byte 1: bit 0 decimate,
+//! bit 1 enhance, bit 2 stop after stage (byte 1 >> 3) % 5, bit 6 check invariants, bit 7 run twice.
+//! Bytes 2 to 6: alpha, flip_flatness, rigidity, smooth_speed, iterations 0 to 3.
+struct Choice {
+  RemeshOptions options;
+  bool run_twice = false;
+};
+
+Choice choose(const std::array<std::uint8_t, kOptionBytes>& b, std::size_t input_faces) {
+  Choice choice;
+  RemeshOptions& o = choice.options;
+  if (b[0] != 255) {
+    o.target_faces = input_faces * b[0] / 64;
+  }
+  o.decimate = (b[1] & 1U) != 0;
+  o.enhance = (b[1] & 2U) != 0;
+  if ((b[1] & 4U) != 0) {
+    o.stop_after = static_cast<Stage>((b[1] >> 3U) % 5U);
+  }
+  o.check_invariants = (b[1] & 64U) != 0 && input_faces <= kMaxCheckedFaces;
+  choice.run_twice = (b[1] & 128U) != 0;
+  o.alpha = 0.25 * (1.0 + b[2]);
+  o.flip_flatness = -1.0 + 2.0 * b[3] / 255.0;
+  o.rigidity = -1.0 + 2.0 * b[4] / 255.0;
+  o.smooth_speed = b[5] / 255.0;
+  o.iterations = b[6] % 4;
+  return choice;
+}
+
+std::vector<long> sorted_genera(const mesh567::MeshStats& stats) {
+  std::vector<long> genera = stats.genus_per_component;
+  std::sort(genera.begin(), genera.end());
+  return genera;
+}
+
+bool same_bits(const TriangleSoup& a, const TriangleSoup& b) {
+  if (a.positions.size() != b.positions.size() || a.triangles != b.triangles || a.colors != b.colors) {
+    return false;
+  }
+  for (std::size_t i = 0; i < a.positions.size(); ++i) {
+    for (const auto member : {&mesh567::Vec3::x, &mesh567::Vec3::y, &mesh567::Vec3::z}) {
+      if (std::bit_cast<std::uint64_t>(a.positions[i].*member) != std::bit_cast<std::uint64_t>(b.positions[i].*member)) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+//! The stages remesh runs for these options, in order.
+std::vector<Stage> expected_stages(const RemeshOptions& o) {
+  std::vector<Stage> stages;
+  for (const Stage stage : {Stage::low_valence, Stage::subdivide, Stage::high_valence, Stage::decimate, Stage::enhance}) {
+    if ((stage == Stage::decimate && !o.decimate) || (stage == Stage::enhance && !o.enhance)) {
+      if (stage == Stage::decimate && o.stop_after == Stage::decimate) break;
+      continue;
+    }
+    stages.push_back(stage);
+    if (o.stop_after == stage) break;
+  }
+  return stages;
+}
+
+void check(const TriangleSoup& input, const mesh567::MeshStats& before, const RemeshOptions& o,
+           const mesh567::RemeshResult& result) {
+  const std::vector<Stage> stages = expected_stages(o);
+  require(result.stages.size() == stages.size());
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    require(result.stages[i].name == mesh567::stage_name(stages[i]));
+  }
+  const Stage last = stages.back();
+  require(result.stages.back().faces == result.mesh.triangles.size());
+
+  require(mesh567::validate(result.mesh).valid);
+  const mesh567::MeshStats after = mesh567::compute_stats(result.mesh);
+  require(after.valid);
+  require(after.min_valence >= 5);
+  if (last != Stage::low_valence && last != Stage::subdivide) {
+    require(after.max_valence <= 7);
+  }
+  require(after.components == before.components);
+  require(after.euler_characteristic == before.euler_characteristic);
+  require(sorted_genera(after) == sorted_genera(before));
+
+  const std::size_t target = o.target_faces.value_or(input.triangles.size());
+  const bool decimated = std::find(stages.begin(), stages.end(), Stage::decimate) != stages.end();
+  if (decimated) {
+    const std::size_t at = static_cast<std::size_t>(std::find(stages.begin(), stages.end(), Stage::decimate) - stages.begin());
+    const std::size_t faces_before = result.stages[at - 1].faces;
+    const std::size_t faces_after = result.stages[at].faces;
+    require(faces_after <= faces_before);
+    require((faces_before - faces_after) % 2 == 0);
+    if (result.stop_reason == "target_reached") {
+      require(faces_after <= target);
+    } else {
+      require(result.stop_reason == "no_flip_possible");
+      require(faces_after > target);
+    }
+    if (last == Stage::enhance) {
+      require(result.stages.back().faces == faces_after);
+    }
+  } else if (o.stop_after == last && last != Stage::enhance) {
+    require(result.stop_reason == std::string("stopped_after_") + mesh567::stage_name(last));
+  } else {
+    require(!o.decimate && result.stop_reason == "decimation_disabled");
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size < kOptionBytes || size > kMaxInputBytes) {
+    return 0;
+  }
+  const std::string_view bytes(reinterpret_cast<const char*>(data), size - kOptionBytes);
+  std::array<std::uint8_t, kOptionBytes> option_bytes{};
+  std::copy(data + size - kOptionBytes, data + size, option_bytes.begin());
+
+  mesh567::ReadOptions read_options;
+  read_options.max_faces = kMaxFaces;
+  TriangleSoup input;
+  try {
+    input = mesh567::read_mesh_from_bytes(bytes, mesh567::MeshFormat::obj, "fuzz", read_options).soup;
+  } catch (const mesh567::InputError&) {
+    return 0;
+  }
+  mesh567::drop_unreferenced_vertices(input);
+  if (!mesh567::validate(input).valid) {
+    return 0;
+  }
+  const mesh567::MeshStats before = mesh567::compute_stats(input);
+  const Choice choice = choose(option_bytes, input.triangles.size());
+
+  mesh567::RemeshResult result;
+  try {
+    result = mesh567::reference::remesh(input, choice.options);
+  } catch (const std::invalid_argument&) {
+    require(false);
+  }
+  check(input, before, choice.options, result);
+  if (choice.run_twice) {
+    require(same_bits(mesh567::reference::remesh(input, choice.options).mesh, result.mesh));
+  }
+  return 0;
+}
