@@ -19,6 +19,7 @@
 #include "core/metrics/triangle_quality.hpp"
 #include "core/remesh_options.hpp"
 #include "core/validate.hpp"
+#include "optimized/remesh.hpp"
 #include "reference/remesh.hpp"
 
 namespace mesh567::app {
@@ -27,7 +28,7 @@ namespace {
 struct RemeshArguments {
   std::string input;
   std::string output;
-  std::string implementation = "reference";
+  std::string implementation = "optimized";
   std::optional<std::size_t> target_faces;
   bool no_decimate = false;
   bool no_enhance = false;
@@ -59,9 +60,6 @@ void require_writable_folder(const std::filesystem::path& output) {
 }
 
 void run_remesh(RemeshArguments args) {
-  if (args.implementation == "optimized") {
-    throw CLI::ValidationError("--impl", "the optimized implementation is not available yet; use --impl reference");
-  }
   if (same_file(args.input, args.output) && !args.force) {
     throw CLI::ValidationError("-o", "the output " + args.output + " is the input; pass --force to overwrite it");
   }
@@ -94,7 +92,9 @@ void run_remesh(RemeshArguments args) {
                    stage.vertices, stage.faces);
     };
   }
-  const RemeshResult result = reference::remesh(report.soup, options);
+  // Both implementations produce the same mesh (the differential tests prove it); optimized is faster.
+  const RemeshResult result = args.implementation == "reference" ? reference::remesh(report.soup, options)
+                                                                 : optimized::remesh(report.soup, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   const MeshStats input_stats = compute_stats(report.soup);

@@ -207,12 +207,16 @@ TEST_F(CliTest, FeaturesColoursExactlyTheCountedVertices) {
   EXPECT_TRUE(fs::exists(output));
 }
 
-TEST_F(CliTest, OptimizedImplementationIsNotYetAvailable) {
-  const fs::path output = dir_ / "o.obj";
-  const CommandResult r = run("remesh --impl optimized " + kSample + " -o " + output.string());
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("optimized"), std::string::npos);
-  EXPECT_FALSE(fs::exists(output));
+TEST_F(CliTest, BothImplementationsWriteTheSameBytes) {
+  const fs::path reference = dir_ / "reference.ply";
+  const fs::path optimized = dir_ / "optimized.ply";
+  const fs::path by_default = dir_ / "default.ply";
+  ASSERT_EQ(run("remesh -q --impl reference " + kSample + " -o " + reference.string()).exit_code, 0);
+  ASSERT_EQ(run("remesh -q --impl optimized " + kSample + " -o " + optimized.string()).exit_code, 0);
+  ASSERT_EQ(run("remesh -q " + kSample + " -o " + by_default.string()).exit_code, 0);
+  EXPECT_EQ(slurp(reference), slurp(optimized));
+  EXPECT_EQ(slurp(reference), slurp(by_default));
+  EXPECT_EQ(run("remesh -q --impl fastest " + kSample + " -o " + (dir_ / "x.ply").string()).exit_code, 2);
 }
 
 TEST_F(CliTest, OutputNeverOverwritesTheInputWithoutForce) {

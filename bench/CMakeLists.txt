@@ -1,0 +1,27 @@
+# Google Benchmark programs: the optimized pipeline against its peers (the reference, OpenMesh's
+# DecimaterT with ModQuadricT, meshoptimizer's meshopt_simplify) on the same inputs in the same run.
+# Run with --benchmark_out=FILE.json --benchmark_out_format=json; see bench/README.md.
+find_package(meshoptimizer REQUIRED)
+
+set(MESH567_BENCH_MESH_DIR "${PROJECT_SOURCE_DIR}/.cache/cgal-meshes" CACHE PATH "CGAL meshes for the benchmarks")
+
+add_library(mesh567_bench_inputs STATIC inputs.cpp)
+target_include_directories(mesh567_bench_inputs PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(mesh567_bench_inputs PRIVATE ${MESH567_WARNINGS})
+target_compile_definitions(mesh567_bench_inputs PRIVATE MESH567_BENCH_MESH_DIR="${MESH567_BENCH_MESH_DIR}")
+target_link_libraries(mesh567_bench_inputs PUBLIC mesh567_optimized mesh567_core)
+
+foreach(name conversion_bench decimation_bench pipeline_bench)
+  add_executable(${name} ${name}.cpp)
+  target_compile_options(${name} PRIVATE ${MESH567_WARNINGS})
+  target_link_libraries(${name} PRIVATE mesh567_bench_inputs mesh567_optimized mesh567_reference OpenMeshCore
+                                        OpenMeshTools meshoptimizer::meshoptimizer benchmark::benchmark)
+endforeach()
+
+# Genus 2-5 inputs come from the test generators' voxel pretzel (deterministic), when tests are built.
+if(TARGET mesh567_verify_support)
+  foreach(name conversion_bench pipeline_bench)
+    target_link_libraries(${name} PRIVATE mesh567_verify_support)
+    target_compile_definitions(${name} PRIVATE MESH567_BENCH_PRETZEL=1)
+  endforeach()
+endif()

@@ -1,0 +1,81 @@
+// The whole pipeline (conversion, decimation to the input's face count, enhancement) on an irregular
+// geodesic sphere, the noisy torus and CGAL meshes; the reference beside it on the small inputs.
+// peak_rss_mb is the process's peak resident set after the run (getrusage), so run one benchmark per
+// process (--benchmark_filter) to read it for that benchmark alone.
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <map>
+
+#include "bench/inputs.hpp"
+#include "optimized/remesh.hpp"
+#include "reference/remesh.hpp"
+#ifdef MESH567_BENCH_PRETZEL
+#include "verify/support/closed_mesh_generators.hpp"
+#endif
+
+namespace mesh567::bench {
+namespace {
+
+double peak_rss_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+template <typename Remesh>
+void run(benchmark::State& state, const TriangleSoup& input, Remesh remesh) {
+  if (input.triangles.empty()) {
+    state.SkipWithError("input missing");
+    return;
+  }
+  RemeshResult result;
+  for (auto _ : state) {
+    result = remesh(input, RemeshOptions{});
+    benchmark::DoNotOptimize(result.mesh.triangles.data());
+  }
+  state.counters["input_faces"] = static_cast<double>(input.triangles.size());
+  state.counters["output_faces"] = static_cast<double>(result.mesh.triangles.size());
+  for (const StageReport& stage : result.stages) state.counters[stage.name + "_s"] = stage.seconds;
+  state.counters["peak_rss_mb"] = peak_rss_mb();
+  state.SetLabel(result.stop_reason);
+}
+
+const TriangleSoup& sphere(std::size_t faces) {
+  static std::map<std::size_t, TriangleSoup> cache;
+  auto it = cache.find(faces);
+  if (it == cache.end()) it = cache.emplace(faces, irregular_sphere(faces)).first;
+  return it->second;
+}
+
+void BM_PipelineOptimized_Sphere(benchmark::State& state) {
+  run(state, sphere(static_cast<std::size_t>(state.range(0))), optimized::remesh);
+}
+void BM_PipelineReference_Sphere(benchmark::State& state) {
+  run(state, sphere(static_cast<std::size_t>(state.range(0))), reference::remesh);
+}
+void BM_PipelineOptimized_Torus(benchmark::State& state) {
+  static const TriangleSoup torus = irregular(noisy_torus(1000, 250, 0.3, 11), 0.03, 13);
+  run(state, torus, optimized::remesh);
+}
+void BM_PipelineOptimized_Cgal(benchmark::State& state, const char* name) { run(state, cgal_mesh(name), optimized::remesh); }
+void BM_PipelineReference_Cgal(benchmark::State& state, const char* name) { run(state, cgal_mesh(name), reference::remesh); }
+
+#ifdef MESH567_BENCH_PRETZEL
+// The voxel pretzel of genus g at resolution 20 (about 55K faces for g = 3).
+void BM_PipelineOptimized_Pretzel(benchmark::State& state) {
+  run(state, verify::pretzel(static_cast<int>(state.range(0)), 20), optimized::remesh);
+}
+BENCHMARK(BM_PipelineOptimized_Pretzel)->DenseRange(2, 5)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+#endif
+
+BENCHMARK(BM_PipelineOptimized_Sphere)->Arg(5000)->Arg(1000000)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PipelineReference_Sphere)->Arg(5000)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PipelineOptimized_Torus)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_PipelineOptimized_Cgal, armadillo, "armadillo")->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_PipelineReference_Cgal, armadillo, "armadillo")->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace mesh567::bench
+
+BENCHMARK_MAIN();

@@ -1,0 +1,464 @@
+#include "optimized/decimate.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+
+#include "core/numeric/face_geometry.hpp"
+#include "core/numeric/quadric.hpp"
+#include "optimized/check.hpp"
+#include "optimized/edge_queue.hpp"
+
+namespace mesh567::optimized {
+namespace {
+
+using numeric::Quadric;
+
+// Corners rotated so the smallest vertex index comes first, orientation kept (§0.3).
+std::array<Index, 3> canonical(Index a, Index b, Index c) {
+  if (a < b && a < c) return {a, b, c};
+  if (b < c) return {b, c, a};
+  return {c, a, b};
+}
+
+struct Evaluation {
+  bool allowed = false;
+  double cost = 0.0;
+  Vec3 placement{};
+};
+
+class Decimator {
+ public:
+  Decimator(HalfEdgeMesh& mesh, const DecimateOptions& options)
+      : mesh_(mesh), options_(options), queue_(mesh.edge_slots()) {
+    const Index slots = mesh_.vertex_slots();
+    quadrics_.resize(slots);
+    valence_.assign(slots, 0);
+    region_mark_.assign(slots, 0);
+    for (Index v = 0; v < slots; ++v) {
+      if (!mesh_.vertex_live(v)) continue;
+      valence_[v] = static_cast<std::uint8_t>(mesh_.valence(v));
+      quadrics_[v] = initial_quadric(v);
+    }
+    std::vector<std::pair<Index, EdgeKey>> allowed;
+    for (Index e = 0; e < mesh_.edge_slots(); ++e) {
+      if (!mesh_.edge_live(e)) continue;
+      const Evaluation evaluation = evaluate(e);
+      if (evaluation.allowed) allowed.emplace_back(e, key(e, evaluation));
+    }
+    queue_.assign(std::move(allowed));
+  }
+
+  DecimateResult run() {
+    DecimateResult result;
+    std::size_t faces = mesh_.live_faces();
+    result.faces_before = faces;
+    while (true) {
+      if (faces <= options_.target_faces) {
+        result.stop_reason = kTargetReached;
+        break;
+      }
+      if (!queue_.empty()) {
+        collapse_cheapest();
+        faces -= 2;
+        ++result.collapses;
+        continue;
+      }
+      ++result.flip_passes;
+      const std::size_t flipped = flip_pass();
+      if (flipped == 0) {
+        result.stop_reason = kNoFlipPossible;
+        break;
+      }
+      result.flips += flipped;
+    }
+    result.faces_after = faces;
+    return result;
+  }
+
+ private:
+  bool pinned(Index v) const { return v < options_.pinned.size() && options_.pinned[v]; }
+  const Vec3& position(Index v) const { return mesh_.position(v); }
+
+  // §4.2: the face quadrics of v's faces summed in ascending order of their sorted corner triples.
+  Quadric initial_quadric(Index v) const {
+    std::array<std::pair<std::array<Index, 3>, Quadric>, 8> faces{};
+    std::size_t count = 0;
+    const Index start = mesh_.out(v);
+    Index g = start;
+    do {
+      const std::array<Index, 3> c = canonical(v, mesh_.tip(g), mesh_.opposite(g));
+      std::array<Index, 3> sorted = c;
+      std::sort(sorted.begin(), sorted.end());
+      faces[count++] = {sorted, numeric::face_quadric(position(c[0]), position(c[1]), position(c[2]))};
+      g = mesh_.rotate(g);
+    } while (g != start);
+    std::sort(faces.begin(), faces.begin() + static_cast<std::ptrdiff_t>(count),
+              [](const auto& l, const auto& r) { return l.first < r.first; });
+    Quadric sum;
+    for (std::size_t i = 0; i < count; ++i) sum = sum + faces[i].second;
+    return sum;
+  }
+
+  // The half-edge of e from its smaller endpoint to its larger.
+  Index ascending(Index e) const {
+    const Index h = HalfEdgeMesh::edge_halfedge(e);
+    return mesh_.tail(h) < mesh_.tip(h) ? h : HalfEdgeMesh::twin(h);
+  }
+
+  EdgeKey key(Index e, const Evaluation& evaluation) const {
+    const Index h = ascending(e);
+    return {evaluation.cost, mesh_.tail(h), mesh_.tip(h)};
+  }
+
+  Vec3 placement(Index a, Index b, const Quadric& q) const {
+    if (pinned(a)) return position(a);
+    if (pinned(b)) return position(b);
+    const Vec3 pa = position(a);
+    const Vec3 pb = position(b);
+    const Vec3 mid = (pa + pb) * 0.5;
+    if (const std::optional<Vec3> best = numeric::optimum(q)) {
+      if (squared_norm(*best - mid) <= squared_norm(pb - pa)) return *best;
+    }
+    const std::array<Vec3, 3> candidates{pa, pb, mid};
+    Vec3 chosen = candidates[0];
+    double chosen_error = numeric::evaluate(q, chosen);
+    for (std::size_t i = 1; i < candidates.size(); ++i) {
+      const double error = numeric::evaluate(q, candidates[i]);
+      if (error < chosen_error) {
+        chosen = candidates[i];
+        chosen_error = error;
+      }
+    }
+    return chosen;
+  }
+
+  // A vertex's neighbours in orientation order: its faces are (v, ring[k], ring[k + 1 mod n]).
+  struct Ring {
+    std::array<Index, 16> vertex{};
+    std::size_t size = 0;
+  };
+  Ring ring_of(Index v) const {
+    Ring ring;
+    const Index start = mesh_.out(v);
+    Index g = start;
+    do {
+      MESH567_OPT_ASSERT(ring.size < ring.vertex.size(), "valence above 16 during decimation");
+      ring.vertex[ring.size++] = mesh_.tip(g);
+      g = mesh_.rotate(g);
+    } while (g != start);
+    return ring;
+  }
+
+  // §4.3 rule 5: every face around a or b but the two on (a, b) keeps its side and stays non-degenerate
+  // with a and b moved to p.
+  bool geometry_ok(Index a, const Ring& ring_a, Index b, const Ring& ring_b, const Vec3& p) const {
+    for (const auto& [centre, other, ring] : {std::tuple{a, b, &ring_a}, std::tuple{b, a, &ring_b}}) {
+      for (std::size_t k = 0; k < ring->size; ++k) {
+        const Index x = ring->vertex[k];
+        const Index y = ring->vertex[k + 1 == ring->size ? 0 : k + 1];
+        if (x == other || y == other) continue;
+        const std::array<Index, 3> c = canonical(centre, x, y);
+        std::array<Vec3, 3> before{};
+        std::array<Vec3, 3> after{};
+        for (std::size_t i = 0; i < 3; ++i) {
+          before[i] = position(c[i]);
+          after[i] = c[i] == centre ? p : before[i];
+        }
+        const Vec3 n0 = numeric::area_vector(before[0], before[1], before[2]);
+        const Vec3 n1 = numeric::area_vector(after[0], after[1], after[2]);
+        if (!(dot(n0, n1) > 0.0)) return false;
+        if (numeric::is_degenerate(after[0], after[1], after[2])) return false;
+      }
+    }
+    return true;
+  }
+
+  static Index common_neighbours(const Ring& ring_a, const Ring& ring_b) {
+    Index common = 0;
+    for (std::size_t i = 0; i < ring_b.size; ++i) {
+      for (std::size_t j = 0; j < ring_a.size; ++j) common += ring_b.vertex[i] == ring_a.vertex[j] ? 1U : 0U;
+    }
+    return common;
+  }
+
+  Evaluation evaluate(Index e) {
+    Evaluation result;
+    const Index h = ascending(e);
+    const Index a = mesh_.tail(h);
+    const Index b = mesh_.tip(h);
+    const int merged = valence_[a] + valence_[b] - 4;
+    if (merged < 5 || merged > 7) return result;
+    if (valence_[mesh_.opposite(h)] < 6 || valence_[mesh_.opposite(HalfEdgeMesh::twin(h))] < 6) return result;
+    if (pinned(a) && pinned(b)) return result;
+    const Ring ring_a = ring_of(a);
+    const Ring ring_b = ring_of(b);
+    if (common_neighbours(ring_a, ring_b) != 2) return result;
+    const Quadric q = quadrics_[a] + quadrics_[b];
+    result.placement = placement(a, b, q);
+    if (!geometry_ok(a, ring_a, b, ring_b, result.placement)) return result;
+    result.allowed = true;
+    result.cost = numeric::evaluate(q, result.placement) + options_.length_weight * squared_norm(position(b) - position(a));
+    return result;
+  }
+
+  void store(Index e, const Evaluation& evaluation) {
+    if (evaluation.allowed) {
+      queue_.set(e, key(e, evaluation));
+    } else {
+      queue_.erase(e);
+    }
+  }
+
+  void begin_region() {
+    if (++region_stamp_ == 0) {  // wrapped: old marks could match again
+      std::fill(region_mark_.begin(), region_mark_.end(), 0);
+      region_stamp_ = 1;
+    }
+    region_.clear();
+  }
+  void add_to_region(Index v) {
+    if (region_mark_[v] == region_stamp_) return;
+    region_mark_[v] = region_stamp_;
+    region_.push_back(v);
+  }
+  bool in_region(Index v) const { return region_mark_[v] == region_stamp_; }
+
+  // The edges whose admissibility or cost an operation can have changed (§4.4), each once: every edge
+  // with an endpoint in the region, and every edge opposite a vertex of `opposite_of` (its valence or
+  // neighbours changed) that has no endpoint in the region. The reference re-evaluates a superset (every
+  // edge with an endpoint in the closed neighbourhood of all changed vertices); the edges left out
+  // depend on nothing that changed, which check_invariants verifies after every operation.
+  template <std::size_t N>
+  void collect_near(const std::array<Index, N>& opposite_of) {
+    near_.clear();
+    for (const Index v : region_) {
+      const Index start = mesh_.out(v);
+      Index g = start;
+      do {
+        const Index w = mesh_.tip(g);
+        if (!in_region(w) || v < w) near_.push_back(HalfEdgeMesh::edge(g));
+        g = mesh_.rotate(g);
+      } while (g != start);
+    }
+    const std::size_t inner = near_.size();
+    for (const Index u : opposite_of) {
+      const Index start = mesh_.out(u);
+      Index g = start;
+      do {
+        const Index rim = mesh_.next(g);
+        g = mesh_.rotate(g);
+        if (in_region(mesh_.tail(rim)) || in_region(mesh_.tip(rim))) continue;
+        const Index e = HalfEdgeMesh::edge(rim);
+        if (std::find(near_.begin() + static_cast<std::ptrdiff_t>(inner), near_.end(), e) == near_.end()) {
+          near_.push_back(e);
+        }
+      } while (g != start);
+    }
+  }
+
+  // After a collapse into s with opposite vertices u1, u2: the closed neighbourhood of s (valences,
+  // neighbour sets, the position of s) and the edges opposite u1 and u2 (their valences).
+  void collect_after_collapse(Index s, Index u1, Index u2) {
+    begin_region();
+    add_to_region(s);
+    const Index start = mesh_.out(s);
+    Index g = start;
+    do {
+      add_to_region(mesh_.tip(g));
+      g = mesh_.rotate(g);
+    } while (g != start);
+    collect_near(std::array<Index, 2>{u1, u2});
+  }
+
+  // Around a flip of (x, y) into (o1, o2): the four vertices (valences, neighbours, faces) and the edges
+  // opposite them. Apart from (x, y) becoming (o1, o2) it is the same set before and after the flip.
+  void collect_around_flip(const std::array<Index, 4>& quad) {
+    begin_region();
+    for (const Index v : quad) add_to_region(v);
+    collect_near(quad);
+  }
+
+  void dequeue_around(Index v) {
+    const Index start = mesh_.out(v);
+    Index g = start;
+    do {
+      queue_.erase(HalfEdgeMesh::edge(g));
+      g = mesh_.rotate(g);
+    } while (g != start);
+  }
+
+  void collapse_cheapest() {
+    const Index e = queue_.top();
+    const Index h = ascending(e);
+    const Index a = mesh_.tail(h);
+    const Index b = mesh_.tip(h);
+    const Index u1 = mesh_.opposite(h);
+    const Index u2 = mesh_.opposite(HalfEdgeMesh::twin(h));
+    const Evaluation evaluation = evaluate(e);
+    const Index survivor = pinned(b) ? b : a;
+    dequeue_around(a);
+    dequeue_around(b);
+    const int merged = valence_[a] + valence_[b] - 4;
+    quadrics_[survivor] = quadrics_[a] + quadrics_[b];
+    mesh_.collapse(survivor == a ? HalfEdgeMesh::twin(h) : h);
+    mesh_.set_position(survivor, evaluation.placement);
+    valence_[survivor] = static_cast<std::uint8_t>(merged);
+    --valence_[u1];
+    --valence_[u2];
+    collect_after_collapse(survivor, u1, u2);
+    for (const Index near : near_) store(near, evaluate(near));
+    if (options_.check_invariants) check("collapse");
+  }
+
+  Vec3 face_normal(Index h) const {
+    const std::array<Index, 3> c = canonical(mesh_.tail(h), mesh_.tip(h), mesh_.opposite(h));
+    return numeric::unit_normal(position(c[0]), position(c[1]), position(c[2]));
+  }
+
+  // §4.5 rules 1-4 for the edge of h = x -> y.
+  bool flip_candidate(Index h) const {
+    const Index t = HalfEdgeMesh::twin(h);
+    const Index x = mesh_.tail(h);
+    const Index y = mesh_.tip(h);
+    const Index o1 = mesh_.opposite(h);
+    const Index o2 = mesh_.opposite(t);
+    if (valence_[x] < 6 || valence_[y] < 6) return false;
+    if (valence_[o1] > 6 || valence_[o2] > 6) return false;
+    if (mesh_.find_halfedge(o1, o2) != kInvalid) return false;
+    const Vec3 n1 = face_normal(h);
+    const Vec3 n2 = face_normal(t);
+    const std::array<Index, 3> new1 = canonical(o2, y, o1);
+    const std::array<Index, 3> new2 = canonical(o1, x, o2);
+    if (numeric::is_degenerate(position(new1[0]), position(new1[1]), position(new1[2])) ||
+        numeric::is_degenerate(position(new2[0]), position(new2[1]), position(new2[2]))) {
+      return false;
+    }
+    const std::array<Vec3, 8> around{numeric::unit_normal(position(new1[0]), position(new1[1]), position(new1[2])),
+                                     numeric::unit_normal(position(new2[0]), position(new2[1]), position(new2[2])),
+                                     n1,
+                                     n2,
+                                     face_normal(HalfEdgeMesh::twin(mesh_.next(h))),
+                                     face_normal(HalfEdgeMesh::twin(mesh_.prev(h))),
+                                     face_normal(HalfEdgeMesh::twin(mesh_.next(t))),
+                                     face_normal(HalfEdgeMesh::twin(mesh_.prev(t)))};
+    for (const Vec3& n : around) {
+      if (n == Vec3{}) return false;
+      if (!(dot(n, n1) >= options_.flip_flatness) || !(dot(n, n2) >= options_.flip_flatness)) return false;
+    }
+    return true;
+  }
+
+  void flip_valences(Index x, Index y, Index o1, Index o2) {
+    --valence_[x];
+    --valence_[y];
+    ++valence_[o1];
+    ++valence_[o2];
+  }
+
+  bool try_flip(Index e) {
+    const Index h = HalfEdgeMesh::edge_halfedge(e);
+    if (!flip_candidate(h)) return false;
+    const std::array<Index, 4> quad{mesh_.tail(h), mesh_.tip(h), mesh_.opposite(h),
+                                    mesh_.opposite(HalfEdgeMesh::twin(h))};
+    collect_around_flip(quad);
+    std::size_t before = 0;
+    for (const Index near : near_) before += queue_.contains(near) ? 1U : 0U;
+    mesh_.flip(e);
+    flip_valences(quad[0], quad[1], quad[2], quad[3]);
+    collect_around_flip(quad);
+    evaluations_.clear();
+    std::size_t after = 0;
+    for (const Index near : near_) {
+      evaluations_.push_back(evaluate(near));
+      after += evaluations_.back().allowed ? 1U : 0U;
+    }
+    if (after <= before) {
+      mesh_.flip(e);
+      flip_valences(quad[2], quad[3], quad[0], quad[1]);
+      return false;
+    }
+    for (std::size_t i = 0; i < near_.size(); ++i) store(near_[i], evaluations_[i]);
+    if (options_.check_invariants) check("flip");
+    return true;
+  }
+
+  // §4.5: the edges existing at the start, in ascending (min, max) order, built vertex by vertex.
+  std::size_t flip_pass() {
+    std::vector<std::pair<Index, Index>> order;
+    order.reserve(mesh_.live_edges());
+    std::vector<Index> larger;
+    for (Index a = 0; a < mesh_.vertex_slots(); ++a) {
+      if (!mesh_.vertex_live(a)) continue;
+      larger.clear();
+      const Index start = mesh_.out(a);
+      Index g = start;
+      do {
+        if (mesh_.tip(g) > a) larger.push_back(mesh_.tip(g));
+        g = mesh_.rotate(g);
+      } while (g != start);
+      std::sort(larger.begin(), larger.end());
+      for (const Index b : larger) order.emplace_back(a, b);
+    }
+    std::size_t flipped = 0;
+    for (const auto& [a, b] : order) {
+      const Index h = mesh_.find_halfedge(a, b);
+      if (h == kInvalid) continue;
+      if (try_flip(HalfEdgeMesh::edge(h))) ++flipped;
+    }
+    return flipped;
+  }
+
+  void check(const char* after) {
+    const std::string where = std::string("decimate: after a ") + after + ": ";
+    if (const std::string problem = mesh_.validate(); !problem.empty()) throw std::logic_error(where + problem);
+    for (Index v = 0; v < mesh_.vertex_slots(); ++v) {
+      if (!mesh_.vertex_live(v)) continue;
+      const Index valence = mesh_.valence(v);
+      if (valence != valence_[v] || valence < 5 || valence > 7) {
+        throw std::logic_error(where + "vertex " + std::to_string(v) + " has valence " + std::to_string(valence));
+      }
+    }
+    for (Index e = 0; e < mesh_.edge_slots(); ++e) {
+      if (!mesh_.edge_live(e)) continue;
+      const Evaluation fresh = evaluate(e);
+      const bool queued = queue_.contains(e);
+      if (fresh.allowed != queued || (queued && fresh.cost != queue_.key(e).cost)) {
+        throw std::logic_error(where + "stale cache for edge " + std::to_string(e));
+      }
+    }
+  }
+
+  HalfEdgeMesh& mesh_;
+  const DecimateOptions& options_;
+  std::vector<Quadric> quadrics_;
+  std::vector<std::uint8_t> valence_;  // 5..7 throughout, 8 at most for a moment
+  EdgeQueue queue_;
+  std::vector<Index> region_mark_;  // per vertex: region_stamp_ when in region_
+  Index region_stamp_ = 0;
+  std::vector<Index> region_;
+  std::vector<Index> near_;
+  std::vector<Evaluation> evaluations_;
+};
+
+}  // namespace
+
+DecimateResult decimate(HalfEdgeMesh& mesh, const DecimateOptions& options) {
+  if (!std::isfinite(options.flip_flatness) || !std::isfinite(options.length_weight) || options.length_weight < 0.0) {
+    throw std::invalid_argument("decimate: flip_flatness must be finite and length_weight finite and >= 0");
+  }
+  for (Index v = 0; v < mesh.vertex_slots(); ++v) {
+    if (!mesh.vertex_live(v)) continue;
+    const Index valence = mesh.valence(v);
+    if (valence < 5 || valence > 7) {
+      throw std::invalid_argument("decimate: vertex " + std::to_string(v) + " has valence " + std::to_string(valence));
+    }
+  }
+  return Decimator(mesh, options).run();
+}
+
+}  // namespace mesh567::optimized

@@ -1,0 +1,82 @@
+#include "optimized/high_valence.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace mesh567::optimized {
+namespace {
+
+// Jacobi iterations over the new vertices only, neighbours summed in ascending index (§3.4).
+void relax(HalfEdgeMesh& mesh, const std::vector<Index>& moving, const HighValenceOptions& options) {
+  const int iterations = std::max(options.relaxation_iterations, static_cast<int>((moving.size() + 1) / 2));
+  std::vector<std::vector<Index>> neighbours;
+  for (const Index u : moving) {
+    std::vector<Index> ring;
+    const Index start = mesh.out(u);
+    Index h = start;
+    do {
+      ring.push_back(mesh.tip(h));
+      h = mesh.rotate(h);
+    } while (h != start);
+    std::sort(ring.begin(), ring.end());
+    neighbours.push_back(std::move(ring));
+  }
+  std::vector<Vec3> next(moving.size());
+  for (int it = 0; it < iterations; ++it) {
+    for (std::size_t i = 0; i < moving.size(); ++i) {
+      Vec3 sum = options.alpha * mesh.position(moving[i]);
+      for (const Index w : neighbours[i]) sum = sum + mesh.position(w);
+      next[i] = sum / (options.alpha + static_cast<double>(neighbours[i].size()));
+    }
+    for (std::size_t i = 0; i < moving.size(); ++i) mesh.set_position(moving[i], next[i]);
+  }
+}
+
+}  // namespace
+
+HighValenceResult remove_high_valence(HalfEdgeMesh& mesh, const HighValenceOptions& options) {
+  if (mesh.live_vertices() != mesh.vertex_slots()) {
+    throw std::invalid_argument("remove_high_valence: mesh has deleted vertices");
+  }
+  if (!(options.alpha > 0.0)) throw std::invalid_argument("remove_high_valence: alpha must be positive");
+  HighValenceResult result;
+  // Valences kept up to date through the splits, so the visit does not walk around every vertex.
+  std::vector<Index> valence = mesh.valences();
+  // Each split adds a vertex, three edges and two faces; a vertex of valence h needs ceil((h - 7) / 3)
+  // splits unless earlier splits raise it (then the arrays just grow). After subdivide_1_to_9, which
+  // reserved exactly this, nothing is copied.
+  std::size_t splits = 0;
+  for (const Index h : valence) splits += h > 7 ? (h - 5) / 3 : 0;
+  mesh.reserve_more(splits, 3 * splits, 2 * splits);
+  for (Index p = 0; p < mesh.vertex_slots(); ++p) {
+    Index ring = valence[p];
+    if (ring <= 7) continue;
+    PivotSplit record{p, static_cast<int>(ring), {}};
+    // The first arc starts at the ring's smallest index (§3.3).
+    const Index first = mesh.out(p);
+    Index start = first;
+    for (Index g = mesh.rotate(first); g != first; g = mesh.rotate(g)) {
+      if (mesh.tip(g) < mesh.tip(start)) start = g;
+    }
+    while (ring > 7) {
+      Index last = start;
+      for (int j = 0; j < 5; ++j) last = mesh.rotate(last);
+      ++valence[mesh.tip(start)];
+      ++valence[mesh.tip(last)];
+      record.new_vertices.push_back(mesh.split_vertex(start, last));
+      valence.push_back(7);
+      ring -= 3;
+      valence[p] = ring;
+      // The split kept p -> A_0 (`start`), and p's ring now reads ..., b', A_0, u, A_5, ...: the next arc
+      // starts at b', one step clockwise (§3.3).
+      start = mesh.next(HalfEdgeMesh::twin(start));
+    }
+    relax(mesh, record.new_vertices, options);
+    result.vertices_added += record.new_vertices.size();
+    result.pivots.push_back(std::move(record));
+  }
+  result.faces_after = mesh.live_faces();
+  return result;
+}
+
+}  // namespace mesh567::optimized

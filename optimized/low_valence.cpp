@@ -1,0 +1,147 @@
+#include "optimized/low_valence.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "optimized/patterns.hpp"
+
+namespace mesh567::optimized {
+namespace {
+
+using Host = std::array<Index, 3>;
+using Weights = std::array<Rational, 3>;
+
+std::size_t slot(const Host& host, Index vertex) {
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (host[k] == vertex) return k;
+  }
+  throw std::logic_error("vertex " + std::to_string(vertex) + " is not a corner of its host face");
+}
+
+class StarRefiner {
+ public:
+  StarRefiner(HalfEdgeMesh& mesh, LowValenceResult& result) : mesh_(mesh), result_(result) {
+    hosts_.resize(mesh_.face_slots());
+    for (Index f = 0; f < mesh_.face_slots(); ++f) {
+      const Index h = mesh_.face_halfedge(f);
+      Host host{mesh_.tail(h), mesh_.tip(h), mesh_.opposite(h)};
+      std::sort(host.begin(), host.end());
+      hosts_[f] = host;
+    }
+  }
+
+  //! Applies `pattern` at v; returns the link x_0 .. x_n-1, the only old vertices whose valence changes.
+  std::vector<Index> refine(Index v, const Pattern& pattern) {
+    const Index start = link_start(v, pattern.n);
+    const auto n = static_cast<std::size_t>(pattern.n);
+    std::vector<Index> local{v};
+    std::vector<Host> sector_host;
+    for (Index g = start; local.size() <= n; g = mesh_.rotate(g)) {
+      local.push_back(mesh_.tip(g));
+      sector_host.push_back(hosts_[mesh_.face(g)]);
+    }
+    for (const PatternPoint& point : pattern.points) local.push_back(add_point(local, sector_host, point));
+
+    triangles_.clear();
+    for (const auto& t : pattern.triangles) {
+      triangles_.push_back({local[static_cast<std::size_t>(t[0])], local[static_cast<std::size_t>(t[1])],
+                            local[static_cast<std::size_t>(t[2])]});
+    }
+    const std::vector<Index> faces = mesh_.replace_star(start, triangles_);
+    if (hosts_.size() < mesh_.face_slots()) hosts_.resize(mesh_.face_slots());
+    for (std::size_t t = 0; t < faces.size(); ++t) {
+      hosts_[faces[t]] = sector_host[static_cast<std::size_t>(pattern.triangle_sector[t])];
+    }
+    return {local.begin() + 1, local.begin() + 1 + static_cast<std::ptrdiff_t>(n)};
+  }
+
+ private:
+  // The outgoing half-edge to the vertex the pattern calls x_0 (ALGORITHM.md §1.3).
+  Index link_start(Index v, int n) const {
+    const Index first = mesh_.out(v);
+    Index best = first;
+    Index best_valence = mesh_.valence(mesh_.tip(first));
+    for (Index g = mesh_.rotate(first); g != first; g = mesh_.rotate(g)) {
+      const Index x = mesh_.tip(g);
+      const Index b = mesh_.tip(best);
+      bool better = false;
+      if (n == 3) {
+        better = x < b;
+      } else {
+        const Index valence = mesh_.valence(x);
+        better = valence > best_valence || (valence == best_valence && x < b);
+        if (better) best_valence = valence;
+      }
+      if (better) best = g;
+    }
+    return best;
+  }
+
+  Weights weights_in(const Host& host, Index vertex) const {
+    Weights w;
+    if (vertex < result_.input_vertices) {
+      w[slot(host, vertex)] = Rational(1);
+      return w;
+    }
+    const Provenance& p = result_.provenance[vertex - result_.input_vertices];
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (p.bary[k].sign() != 0) w[slot(host, p.host[k])] = p.bary[k];
+    }
+    return w;
+  }
+
+  Index add_point(const std::vector<Index>& local, const std::vector<Host>& sector_host, const PatternPoint& point) {
+    const auto s = static_cast<std::size_t>(point.sector);
+    const std::size_t n = sector_host.size();
+    const Host& host = sector_host[s];
+    const std::array<Index, 3> corners{local[0], local[1 + s], local[1 + (s + 1) % n]};
+    Provenance provenance{host, {}};
+    for (std::size_t c = 0; c < 3; ++c) {
+      const Weights w = weights_in(host, corners[c]);
+      for (std::size_t k = 0; k < 3; ++k) provenance.bary[k] += point.bary[c] * w[k];
+    }
+    // ALGORITHM.md §1.5: input positions weighted in ascending host order, left to right.
+    const Vec3 a = mesh_.position(host[0]);
+    const Vec3 b = mesh_.position(host[1]);
+    const Vec3 c = mesh_.position(host[2]);
+    const double wa = provenance.bary[0].to_double();
+    const double wb = provenance.bary[1].to_double();
+    const double wc = provenance.bary[2].to_double();
+    const Index added =
+        mesh_.add_vertex({wa * a.x + wb * b.x + wc * c.x, wa * a.y + wb * b.y + wc * c.y, wa * a.z + wb * b.z + wc * c.z});
+    result_.provenance.push_back(provenance);
+    return added;
+  }
+
+  HalfEdgeMesh& mesh_;
+  LowValenceResult& result_;
+  std::vector<Host> hosts_;  // per face slot
+  std::vector<Triangle> triangles_;
+};
+
+}  // namespace
+
+LowValenceResult remove_low_valence(HalfEdgeMesh& mesh) {
+  if (mesh.live_vertices() != mesh.vertex_slots() || mesh.live_faces() != mesh.face_slots()) {
+    throw std::invalid_argument("remove_low_valence: mesh has tombstones");
+  }
+  LowValenceResult result;
+  result.input_vertices = mesh.vertex_slots();
+  StarRefiner refiner(mesh, result);
+  // Valences of the vertices still to visit; a pattern changes only its centre's and link's.
+  std::vector<Index> valence = mesh.valences();
+  for (Index i = 0; i < result.input_vertices; ++i) {
+    if (valence[i] != 3 && valence[i] != 4) continue;
+    const bool three = valence[i] == 3;
+    const std::vector<Index> link = refiner.refine(i, three ? valence3_pattern() : valence4_pattern());
+    ++(three ? result.valence3_replaced : result.valence4_replaced);
+    for (const Index x : link) {
+      if (x < result.input_vertices) valence[x] = mesh.valence(x);
+    }
+  }
+  result.faces_after = mesh.live_faces();
+  return result;
+}
+
+}  // namespace mesh567::optimized

@@ -1,0 +1,30 @@
+#pragma once
+//! Phase 2 (ALGORITHM.md §2) on the flat-array mesh: 1-to-9 subdivision, built directly into the
+//! refined arrays (no face-by-face insertion). Same vertices, positions and faces as
+//! reference::subdivide_1_to_9.
+
+#include <cstddef>
+
+#include "optimized/half_edge_mesh.hpp"
+
+namespace mesh567::optimized {
+
+struct SubdivideOptions {
+  //! Subdivide even when no vertex has valence above 7.
+  bool force = false;
+};
+
+struct SubdivideResult {
+  bool ran = false;
+  std::size_t vertices_added = 0;  //!< 2E + F when it ran
+  std::size_t faces_after = 0;
+};
+
+//! Replaces `mesh` by its 1-to-9 subdivision unless no vertex has valence above 7 and `force` is off
+//! (§2.1). Vertices V + 2e, V + 2e + 1 are the edge points of the e-th edge (a < b) in lexicographic
+//! order, V + 2E + f the centre of the f-th face in lexicographic order of its rotated triple (§2.2).
+//! Tombstones of earlier phases are dropped. Precondition: no deleted vertex (std::invalid_argument).
+//! O(V + F): the orders come from the vertex order and per-vertex sorts of at most valence entries.
+SubdivideResult subdivide_1_to_9(HalfEdgeMesh& mesh, const SubdivideOptions& options = {});
+
+}  // namespace mesh567::optimized

@@ -1,0 +1,175 @@
+// Decimation and enhancement of the optimized pipeline against the reference: on 5-6-7 meshes made by
+// converting generated closed meshes of genus 0-10, stress meshes and several components, with random
+// targets, random pinned vertices and random flatness, the optimized decimation makes the same
+// collapses and flips (same output soup bit for bit, same counts, same stop reason); its own checking
+// mode (every cached cost against a fresh evaluation after every operation) passes; the result stays
+// a valid 5-6-7 mesh of the same Euler characteristic; enhancement then moves every vertex to the
+// same bits, with the same fold-guard decisions.
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
+
+#include <limits>
+
+#include "core/validate.hpp"
+#include "optimized/decimate.hpp"
+#include "optimized/enhance.hpp"
+#include "reference/convert.hpp"
+#include "reference/decimate.hpp"
+#include "reference/enhance.hpp"
+#include "verify/optimized/differential.hpp"
+#include "verify/support/closed_mesh_generators.hpp"
+#include "verify/support/mesh_invariants.hpp"
+
+namespace mesh567::optimized {
+namespace {
+
+TriangleSoup converted(const TriangleSoup& input) {
+  reference::Mesh mesh = reference::to_openmesh(input);
+  reference::convert_to_567(mesh);
+  return reference::to_soup(mesh);
+}
+
+struct Setup {
+  TriangleSoup input;     // the original closed mesh
+  TriangleSoup mesh;      // its conversion, the decimation input
+  std::size_t target = 0;
+  double flatness = 0.9;
+  std::vector<bool> pinned;
+};
+
+Setup generate(const rc::Gen<TriangleSoup>& inputs, bool pin_features) {
+  Setup s;
+  s.input = *inputs;
+  s.mesh = converted(s.input);
+  s.target = *rc::gen::inRange<std::size_t>(0, s.mesh.triangles.size() + 1);
+  s.flatness = *rc::gen::element(0.9, 0.5, 0.99, -1.0);
+  if (pin_features) {
+    s.pinned = reference::feature_vertices(s.input, 0.15);
+  } else {
+    const auto count = *rc::gen::inRange<std::size_t>(0, s.mesh.positions.size() + 1);
+    s.pinned = *rc::gen::container<std::vector<bool>>(count, rc::gen::weightedElement<bool>({{1, true}, {9, false}}));
+  }
+  return s;
+}
+
+// Decimates s.mesh on both sides; returns the first difference, or a broken guarantee.
+std::string compare_decimation(const Setup& s, bool check_invariants, TriangleSoup* output = nullptr,
+                               DecimateResult* report = nullptr) {
+  reference::Mesh ref = reference::to_openmesh(s.mesh);
+  reference::DecimateOptions ro;
+  ro.target_faces = s.target;
+  ro.flip_flatness = s.flatness;
+  ro.pinned = s.pinned;
+  const reference::DecimateResult rr = reference::decimate(ref, ro);
+
+  HalfEdgeMesh opt = HalfEdgeMesh::from_soup(s.mesh);
+  DecimateOptions oo;
+  oo.target_faces = s.target;
+  oo.flip_flatness = s.flatness;
+  oo.pinned = s.pinned;
+  oo.check_invariants = check_invariants;
+  const DecimateResult orr = decimate(opt, oo);
+
+  const TriangleSoup out = opt.to_soup();
+  if (auto d = verify::first_difference(out, reference::to_soup(ref)); !d.empty()) return d;
+  if (orr.collapses != rr.collapses || orr.flips != rr.flips || orr.flip_passes != rr.flip_passes ||
+      orr.faces_before != rr.faces_before || orr.faces_after != rr.faces_after || orr.stop_reason != rr.stop_reason) {
+    return "report differs: " + std::to_string(orr.collapses) + " collapses, " + std::to_string(orr.flips) +
+           " flips vs " + std::to_string(rr.collapses) + ", " + std::to_string(rr.flips);
+  }
+  if (orr.faces_before - orr.faces_after != 2 * orr.collapses) return "face count does not match collapses";
+  if (!validate(out).valid) return "output is not a closed manifold";
+  if (verify::valence_count_outside_567(out) != 0) return "output is not 5-6-7";
+  if (verify::euler_characteristic(out) != verify::euler_characteristic(s.mesh)) return "Euler characteristic changed";
+  if (orr.stop_reason == kTargetReached && orr.faces_after > s.target) return "target not reached";
+  for (Index v = 0; v < opt.vertex_slots(); ++v) {
+    if (v < s.pinned.size() && s.pinned[v] && (!opt.vertex_live(v) || opt.position(v) != s.mesh.positions[v])) {
+      return "pinned vertex " + std::to_string(v) + " moved or deleted";
+    }
+  }
+  if (output != nullptr) *output = out;
+  if (report != nullptr) *report = orr;
+  return {};
+}
+
+RC_GTEST_PROP(OptimizedDecimation, MatchesReferenceOnClosedMeshes, ()) {
+  const Setup s = generate(rc::gen::resize(verify::property_size(25), verify::closed_mesh()), false);
+  DecimateResult report;
+  RC_ASSERT(compare_decimation(s, false, nullptr, &report) == "");
+  RC_CLASSIFY(report.collapses > 0, "collapsed");
+  RC_CLASSIFY(report.flips > 0, "flipped");
+  RC_CLASSIFY(report.stop_reason == kNoFlipPossible, "no flip possible");
+}
+
+RC_GTEST_PROP(OptimizedDecimation, MatchesReferenceOnStressMeshes, ()) {
+  const Setup s = generate(rc::gen::resize(verify::property_size(25), verify::stress_mesh()), false);
+  RC_ASSERT(compare_decimation(s, false) == "");
+}
+
+RC_GTEST_PROP(OptimizedDecimation, MatchesReferenceOnAnyMeshWithFeaturesPinned, ()) {
+  const Setup s = generate(rc::gen::resize(verify::property_size(25), verify::any_mesh()), true);
+  RC_ASSERT(compare_decimation(s, false) == "");
+}
+
+RC_GTEST_PROP(OptimizedDecimation, CachedCostsStayFresh, ()) {
+  const Setup s = generate(rc::gen::resize(verify::property_size(12), verify::any_mesh()), false);
+  RC_ASSERT(compare_decimation(s, true) == "");
+}
+
+TEST(OptimizedDecimation, RejectsBadOptions) {
+  HalfEdgeMesh mesh = HalfEdgeMesh::from_soup(verify::icosahedron());
+  DecimateOptions options;
+  options.length_weight = -1.0;
+  EXPECT_THROW(decimate(mesh, options), std::invalid_argument);
+  options.length_weight = 0.1;
+  options.flip_flatness = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(decimate(mesh, options), std::invalid_argument);
+}
+
+TEST(OptimizedDecimation, RejectsValencesOutside567) {
+  HalfEdgeMesh mesh = HalfEdgeMesh::from_soup(verify::icosahedron());  // valence 5 everywhere: accepted
+  EXPECT_NO_THROW(decimate(mesh));
+  HalfEdgeMesh octahedron = HalfEdgeMesh::from_soup(verify::octahedron());  // valence 4
+  EXPECT_THROW(decimate(octahedron), std::invalid_argument);
+}
+
+RC_GTEST_PROP(OptimizedEnhancement, MatchesReference, ()) {
+  Setup s = generate(rc::gen::resize(verify::property_size(25), verify::any_mesh()), true);
+  TriangleSoup decimated;
+  RC_ASSERT(compare_decimation(s, false, &decimated) == "");
+  // Enhancement needs the pipeline's vertex numbering, i.e. the decimated mesh with its tombstones.
+  reference::Mesh ref = reference::to_openmesh(s.mesh);
+  reference::DecimateOptions ro;
+  ro.target_faces = s.target;
+  ro.flip_flatness = s.flatness;
+  ro.pinned = s.pinned;
+  reference::decimate(ref, ro);
+  HalfEdgeMesh opt = HalfEdgeMesh::from_soup(s.mesh);
+  DecimateOptions oo;
+  oo.target_faces = s.target;
+  oo.flip_flatness = s.flatness;
+  oo.pinned = s.pinned;
+  decimate(opt, oo);
+
+  reference::EnhanceOptions re;
+  EnhanceOptions oe;
+  re.iterations = oe.iterations = *rc::gen::inRange(0, 12);
+  re.speed = oe.speed = *rc::gen::element(0.1, 0.5, 1.0);
+  const reference::EnhanceResult rr = reference::enhance(ref, s.input, re);
+  const EnhanceResult orr = enhance(opt, s.input, oe);
+  RC_ASSERT(verify::first_difference(opt.to_soup(), reference::to_soup(ref)) == "");
+  RC_ASSERT(orr.iterations == rr.iterations);
+  RC_ASSERT(orr.fixed_vertices == rr.fixed_vertices);
+  RC_ASSERT(orr.rejected_moves == rr.rejected_moves);
+  RC_CLASSIFY(orr.rejected_moves > 0, "some move rejected by the fold guard");
+}
+
+RC_GTEST_PROP(OptimizedEnhancement, FeaturesMatchReference, ()) {
+  const TriangleSoup input = *rc::gen::resize(30, verify::any_mesh());
+  const double rigidity = *rc::gen::element(0.15, 0.5, 0.9, -0.5);
+  RC_ASSERT(feature_vertices(input, rigidity) == reference::feature_vertices(input, rigidity));
+}
+
+}  // namespace
+}  // namespace mesh567::optimized
