@@ -2,11 +2,11 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "core/feature_vertices.hpp"
 #include "core/input_error.hpp"
 #include "core/io/read_mesh.hpp"
 #include "core/io/write_mesh.hpp"
 #include "core/validate.hpp"
-#include "reference/enhance.hpp"
 
 namespace mesh567::app {
 namespace {
@@ -30,7 +30,7 @@ void run_features(const FeaturesArguments& args) {
   const ValidationReport validation = validate(report.soup);
   if (!validation.valid) throw InputError({args.input, std::nullopt, std::nullopt}, validation.problems.front());
 
-  const std::vector<bool> features = reference::feature_vertices(report.soup, args.rigidity);
+  const std::vector<bool> features = feature_vertices(report.soup, args.rigidity);
   TriangleSoup coloured = report.soup;
   coloured.colors.resize(coloured.positions.size());
   std::size_t count = 0;

@@ -119,24 +119,6 @@ bool is_safe(const HalfEdgeMesh& mesh, Index v, const Vec3& x, const std::vector
 
 }  // namespace
 
-std::vector<bool> feature_vertices(const TriangleSoup& input_surface, double rigidity) {
-  std::vector<std::vector<Vec3>> normals(input_surface.positions.size());
-  for (const Triangle& face : input_surface.triangles) {
-    const Triangle t = canonical(face);
-    const Vec3 n = numeric::unit_normal(input_surface.positions[t[0]], input_surface.positions[t[1]],
-                                        input_surface.positions[t[2]]);
-    for (const VertexIndex v : t) normals[v].push_back(n);
-  }
-  std::vector<bool> feature(input_surface.positions.size(), false);
-  for (std::size_t v = 0; v < normals.size(); ++v) {
-    const std::vector<Vec3>& n = normals[v];
-    for (std::size_t i = 0; i < n.size() && !feature[v]; ++i) {
-      for (std::size_t j = i + 1; j < n.size() && !feature[v]; ++j) feature[v] = dot(n[i], n[j]) < rigidity;
-    }
-  }
-  return feature;
-}
-
 EnhanceResult enhance(HalfEdgeMesh& mesh, const TriangleSoup& input_surface, const EnhanceOptions& options) {
   if (!std::isfinite(options.speed) || !std::isfinite(options.rigidity) || options.iterations < 0) {
     throw std::invalid_argument("enhance: speed and rigidity must be finite and iterations non-negative");

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/feature_vertices.hpp"
 #include "core/triangle_soup.hpp"
 #include "optimized/half_edge_mesh.hpp"
 
@@ -24,10 +25,6 @@ struct EnhanceResult {
   //! the vertex's current position, so that it stayed where it was.
   std::size_t rejected_moves = 0;
 };
-
-//! One flag per input vertex: true when two of its incident faces have unit normals (canonical
-//! corners) whose dot product is below `rigidity` (§5.2). O(sum of valence^2).
-std::vector<bool> feature_vertices(const TriangleSoup& input_surface, double rigidity);
 
 //! Relaxes and back-projects every live non-feature vertex of `mesh` onto `input_surface` (§5.3-5.5):
 //! each iteration proposes every move from the positions at its start, then accepts them in ascending

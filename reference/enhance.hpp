@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/feature_vertices.hpp"
 #include "core/triangle_soup.hpp"
 #include "reference/openmesh_mesh.hpp"
 
@@ -28,11 +29,6 @@ struct EnhanceResult {
   //! and the projection of the vertex's current position, so the vertex stayed where it was.
   std::size_t rejected_moves = 0;
 };
-
-//! One flag per input vertex: true when two of its incident faces (any two, not only neighbours) have
-//! unit normals (face_geometry.hpp, corners in canonical order) whose dot product is below `rigidity`.
-//! A degenerate incident face has the zero normal, so its dot products are 0. O(sum of valence^2).
-std::vector<bool> feature_vertices(const TriangleSoup& input_surface, double rigidity);
 
 //! Relaxes and back-projects every live vertex of `mesh` onto `input_surface`, except the feature
 //! vertices: pipeline vertex i is one when i < input vertex count and feature_vertices(...)[i]; the
