@@ -1,17 +1,15 @@
 #include "core/feature_vertices.hpp"
 
-#include <algorithm>
-
+#include "core/canonical_triangle.hpp"
 #include "core/numeric/face_geometry.hpp"
 
 namespace mesh567 {
 
 std::vector<bool> feature_vertices(const TriangleSoup& input_surface, double rigidity) {
   std::vector<std::vector<Vec3>> normals(input_surface.positions.size());
-  for (Triangle t : input_surface.triangles) {
-    // Canonical corners (smallest index first, orientation kept) so that the normal's bits do not depend
-    // on which corner the file listed first.
-    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  for (const Triangle& face : input_surface.triangles) {
+    // Canonical corners so that the normal's bits do not depend on which corner the file listed first.
+    const Triangle t = canonical(face);
     const Vec3 n = numeric::unit_normal(input_surface.positions[t[0]], input_surface.positions[t[1]],
                                         input_surface.positions[t[2]]);
     for (const VertexIndex v : t) normals[v].push_back(n);

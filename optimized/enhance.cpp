@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/canonical_triangle.hpp"
 #include "core/numeric/closest_point.hpp"
 #include "core/numeric/face_geometry.hpp"
 #include "core/numeric/nearest_vertex.hpp"
@@ -14,16 +15,6 @@
 
 namespace mesh567::optimized {
 namespace {
-
-Triangle canonical(Triangle t) {
-  std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-  return t;
-}
-
-Triangle sorted(Triangle t) {
-  std::sort(t.begin(), t.end());
-  return t;
-}
 
 // §5.3 in compressed rows: each input vertex's triangles (canonical corners, ascending sorted triples)
 // and neighbours (ascending).

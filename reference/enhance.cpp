@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "core/canonical_triangle.hpp"
 #include "core/numeric/closest_point.hpp"
 #include "core/numeric/face_geometry.hpp"
 #include "core/numeric/nearest_vertex.hpp"
@@ -17,16 +18,6 @@ namespace mesh567::reference {
 namespace {
 
 using VH = Mesh::VertexHandle;
-
-Triangle canonical(Triangle t) {
-  std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-  return t;
-}
-
-Triangle sorted(Triangle t) {
-  std::sort(t.begin(), t.end());
-  return t;
-}
 
 //! The input surface seen from its vertices: the incident triangles (canonical corners, in ascending
 //! order of their sorted corner triples) and the neighbours (ascending) of every input vertex.

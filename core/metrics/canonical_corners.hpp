@@ -2,8 +2,7 @@
 //! A face's corner positions in the canonical order of ALGORITHM.md, which the numeric kernel expects.
 
 #include <array>
-#include <cstddef>
-
+#include "core/canonical_triangle.hpp"
 #include "core/triangle_soup.hpp"
 
 namespace mesh567::metrics {
@@ -11,10 +10,8 @@ namespace mesh567::metrics {
 //! The positions of t's corners rotated so that the smallest vertex index comes first (orientation kept;
 //! the first of equal indices wins). Precondition: every index of t is below soup.positions.size().
 inline std::array<Vec3, 3> canonical_corners(const TriangleSoup& soup, const Triangle& t) {
-  std::size_t first = 0;
-  if (t[1] < t[first]) first = 1;
-  if (t[2] < t[first]) first = 2;
-  return {soup.positions[t[first]], soup.positions[t[(first + 1) % 3]], soup.positions[t[(first + 2) % 3]]};
+  const Triangle c = canonical(t);
+  return {soup.positions[c[0]], soup.positions[c[1]], soup.positions[c[2]]};
 }
 
 }  // namespace mesh567::metrics
