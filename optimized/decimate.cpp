@@ -10,6 +10,7 @@
 
 #include "core/numeric/face_geometry.hpp"
 #include "core/numeric/quadric.hpp"
+#include "core/numeric/surface_stars.hpp"
 #include "optimized/check.hpp"
 #include "optimized/edge_queue.hpp"
 
@@ -25,24 +26,31 @@ std::array<Index, 3> canonical(Index a, Index b, Index c) {
   return {c, a, b};
 }
 
+struct Placement {
+  Vec3 position{};
+  VertexIndex correspondence = 0;
+};
+
 struct Evaluation {
   bool allowed = false;
   double cost = 0.0;
-  Vec3 placement{};
+  Placement placement{};
 };
 
 class Decimator {
  public:
-  Decimator(HalfEdgeMesh& mesh, const DecimateOptions& options)
-      : mesh_(mesh), options_(options), queue_(mesh.edge_slots()) {
+  Decimator(HalfEdgeMesh& mesh, const DecimateOptions& options, const TriangleSoup& surface)
+      : mesh_(mesh), options_(options), surface_(surface), queue_(mesh.edge_slots()) {
     const Index slots = mesh_.vertex_slots();
     quadrics_.resize(slots);
+    correspondence_.assign(slots, 0);
     valence_.assign(slots, 0);
     region_mark_.assign(slots, 0);
     for (Index v = 0; v < slots; ++v) {
       if (!mesh_.vertex_live(v)) continue;
       valence_[v] = static_cast<std::uint8_t>(mesh_.valence(v));
       quadrics_[v] = initial_quadric(v);
+      correspondence_[v] = surface_.nearest_star_vertex(position(v));
     }
     std::vector<std::pair<Index, EdgeKey>> allowed;
     for (Index e = 0; e < mesh_.edge_slots(); ++e) {
@@ -115,9 +123,24 @@ class Decimator {
     return {evaluation.cost, mesh_.tail(h), mesh_.tip(h)};
   }
 
-  Vec3 placement(Index a, Index b, const Quadric& q) const {
-    if (pinned(a)) return position(a);
-    if (pinned(b)) return position(b);
+  // §4.3: the quadric's target projected onto the stars of the endpoints' correspondences.
+  Placement placement(Index a, Index b, const Quadric& q) const {
+    if (pinned(a)) return {position(a), correspondence_[a]};
+    if (pinned(b)) return {position(b), correspondence_[b]};
+    const Vec3 target = unprojected_target(a, b, q);
+    const VertexIndex ca = correspondence_[a];
+    const VertexIndex cb = correspondence_[b];
+    const numeric::SurfaceStars::Projection from_a = surface_.project(target, ca);
+    const numeric::SurfaceStars::Projection from_b = surface_.project(target, cb);
+    const Vec3 p = from_b.distance2 < from_a.distance2 ? from_b.point : from_a.point;
+    const numeric::SurfaceStars::Nearest near_a = surface_.nearest_in_star(ca, p);
+    const numeric::SurfaceStars::Nearest near_b = surface_.nearest_in_star(cb, p);
+    const bool b_nearer = near_b.distance2 < near_a.distance2 ||
+                          (near_b.distance2 == near_a.distance2 && near_b.vertex < near_a.vertex);
+    return {p, b_nearer ? near_b.vertex : near_a.vertex};
+  }
+
+  Vec3 unprojected_target(Index a, Index b, const Quadric& q) const {
     const Vec3 pa = position(a);
     const Vec3 pb = position(b);
     const Vec3 mid = (pa + pb) * 0.5;
@@ -200,9 +223,9 @@ class Decimator {
     if (common_neighbours(ring_a, ring_b) != 2) return result;
     const Quadric q = quadrics_[a] + quadrics_[b];
     result.placement = placement(a, b, q);
-    if (!geometry_ok(a, ring_a, b, ring_b, result.placement)) return result;
+    if (!geometry_ok(a, ring_a, b, ring_b, result.placement.position)) return result;
     result.allowed = true;
-    result.cost = numeric::evaluate(q, result.placement) + options_.length_weight * squared_norm(position(b) - position(a));
+    result.cost = numeric::evaluate(q, result.placement.position) + options_.length_weight * squared_norm(position(b) - position(a));
     return result;
   }
 
@@ -306,7 +329,8 @@ class Decimator {
     const int merged = valence_[a] + valence_[b] - 4;
     quadrics_[survivor] = quadrics_[a] + quadrics_[b];
     mesh_.collapse(survivor == a ? HalfEdgeMesh::twin(h) : h);
-    mesh_.set_position(survivor, evaluation.placement);
+    mesh_.set_position(survivor, evaluation.placement.position);
+    correspondence_[survivor] = evaluation.placement.correspondence;
     valence_[survivor] = static_cast<std::uint8_t>(merged);
     --valence_[u1];
     --valence_[u2];
@@ -435,7 +459,9 @@ class Decimator {
 
   HalfEdgeMesh& mesh_;
   const DecimateOptions& options_;
+  const numeric::SurfaceStars surface_;
   std::vector<Quadric> quadrics_;
+  std::vector<VertexIndex> correspondence_;
   std::vector<std::uint8_t> valence_;  // 5..7 throughout, 8 at most for a moment
   EdgeQueue queue_;
   std::vector<Index> region_mark_;  // per vertex: region_stamp_ when in region_
@@ -458,7 +484,11 @@ DecimateResult decimate(HalfEdgeMesh& mesh, const DecimateOptions& options) {
       throw std::invalid_argument("decimate: vertex " + std::to_string(v) + " has valence " + std::to_string(valence));
     }
   }
-  return Decimator(mesh, options).run();
+  if (options.surface != nullptr) {
+    if (options.surface->triangles.empty()) throw std::invalid_argument("decimate: the surface has no triangle");
+    return Decimator(mesh, options, *options.surface).run();
+  }
+  return Decimator(mesh, options, mesh.to_soup()).run();
 }
 
 }  // namespace mesh567::optimized

@@ -20,6 +20,9 @@ struct DecimateOptions {
   double length_weight = 0.1;
   //! Vertex i is pinned when i < pinned.size() and pinned[i]: never moved, never deleted.
   std::vector<bool> pinned;
+  //! The surface every placement is projected onto (§4.3); nullptr means the mesh as decimation starts.
+  //! Must outlive the call.
+  const TriangleSoup* surface = nullptr;
   //! Test mode: after every collapse and flip, validate the mesh, check every valence in 5..7 and every
   //! cached admissibility and cost against a fresh evaluation; std::logic_error on a violation. O(E) each.
   bool check_invariants = false;

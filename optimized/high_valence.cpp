@@ -3,33 +3,44 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/numeric/flattened_star.hpp"
+
 namespace mesh567::optimized {
 namespace {
 
-// Jacobi iterations over the new vertices only, neighbours summed in ascending index (§3.4).
-void relax(HalfEdgeMesh& mesh, const std::vector<Index>& moving, const HighValenceOptions& options) {
+// Relaxes the new vertices in the pivot's flattened star and lifts them onto the star's triangles (§3.4).
+// `ring` is the pivot's ring before its first split from its smallest index; the new vertices were
+// appended in creation order, so they are consecutive.
+void relax(HalfEdgeMesh& mesh, Index pivot, const std::vector<Index>& ring, const std::vector<Index>& moving,
+           const HighValenceOptions& options) {
   const int iterations = std::max(options.relaxation_iterations, static_cast<int>((moving.size() + 1) / 2));
-  std::vector<std::vector<Index>> neighbours;
+  const auto role = [&](Index w) -> numeric::StarVertex {
+    if (w == pivot) return {numeric::StarVertex::Kind::pivot, 0};
+    if (w >= moving.front()) return {numeric::StarVertex::Kind::added, static_cast<std::size_t>(w - moving.front())};
+    const auto j = static_cast<std::size_t>(std::find(ring.begin(), ring.end(), w) - ring.begin());
+    return {numeric::StarVertex::Kind::ring, j};
+  };
+  std::vector<std::vector<numeric::StarVertex>> neighbours;
+  std::vector<Index> around;
   for (const Index u : moving) {
-    std::vector<Index> ring;
+    around.clear();
     const Index start = mesh.out(u);
     Index h = start;
     do {
-      ring.push_back(mesh.tip(h));
+      around.push_back(mesh.tip(h));
       h = mesh.rotate(h);
     } while (h != start);
-    std::sort(ring.begin(), ring.end());
-    neighbours.push_back(std::move(ring));
+    std::sort(around.begin(), around.end());
+    std::vector<numeric::StarVertex> roles;
+    for (const Index w : around) roles.push_back(role(w));
+    neighbours.push_back(std::move(roles));
   }
-  std::vector<Vec3> next(moving.size());
-  for (int it = 0; it < iterations; ++it) {
-    for (std::size_t i = 0; i < moving.size(); ++i) {
-      Vec3 sum = options.alpha * mesh.position(moving[i]);
-      for (const Index w : neighbours[i]) sum = sum + mesh.position(w);
-      next[i] = sum / (options.alpha + static_cast<double>(neighbours[i].size()));
-    }
-    for (std::size_t i = 0; i < moving.size(); ++i) mesh.set_position(moving[i], next[i]);
-  }
+  std::vector<Vec3> ring_positions;
+  ring_positions.reserve(ring.size());
+  for (const Index r : ring) ring_positions.push_back(mesh.position(r));
+  const std::vector<Vec3> relaxed =
+      numeric::relax_on_star(neighbours, mesh.position(pivot), ring_positions, options.alpha, iterations);
+  for (std::size_t i = 0; i < moving.size(); ++i) mesh.set_position(moving[i], relaxed[i]);
 }
 
 }  // namespace
@@ -58,6 +69,12 @@ HighValenceResult remove_high_valence(HalfEdgeMesh& mesh, const HighValenceOptio
     for (Index g = mesh.rotate(first); g != first; g = mesh.rotate(g)) {
       if (mesh.tip(g) < mesh.tip(start)) start = g;
     }
+    std::vector<Index> original_ring;
+    for (Index g = start;;) {
+      original_ring.push_back(mesh.tip(g));
+      g = mesh.rotate(g);
+      if (g == start) break;
+    }
     while (ring > 7) {
       Index last = start;
       for (int j = 0; j < 5; ++j) last = mesh.rotate(last);
@@ -71,7 +88,7 @@ HighValenceResult remove_high_valence(HalfEdgeMesh& mesh, const HighValenceOptio
       // starts at b', one step clockwise (§3.3).
       start = mesh.next(HalfEdgeMesh::twin(start));
     }
-    relax(mesh, record.new_vertices, options);
+    relax(mesh, p, original_ring, record.new_vertices, options);
     result.vertices_added += record.new_vertices.size();
     result.pivots.push_back(std::move(record));
   }

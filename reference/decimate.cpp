@@ -12,6 +12,7 @@
 
 #include "core/numeric/face_geometry.hpp"
 #include "core/numeric/quadric.hpp"
+#include "core/numeric/surface_stars.hpp"
 #include "core/validate.hpp"
 
 namespace mesh567::reference {
@@ -45,10 +46,15 @@ std::array<VertexIndex, 3> sorted_triple(const std::array<VH, 3>& c) {
   return t;
 }
 
+struct Placement {
+  Vec3 position{};
+  VertexIndex correspondence = 0;
+};
+
 struct Evaluation {
   bool allowed = false;
   double cost = 0.0;
-  Vec3 placement{};
+  Placement placement{};
 };
 
 // The queue key: cheapest first, then the smaller and the larger endpoint index.
@@ -69,9 +75,14 @@ void check_closed_567(const Mesh& mesh, const std::string& where) {
 
 class Decimator {
  public:
-  Decimator(Mesh& mesh, const DecimateOptions& options) : mesh_(mesh), options_(options) {
+  Decimator(Mesh& mesh, const DecimateOptions& options, const TriangleSoup& surface)
+      : mesh_(mesh), options_(options), surface_(surface) {
     quadrics_.resize(mesh_.n_vertices());
-    for (const VH v : mesh_.vertices()) quadrics_[at(v.idx())] = initial_quadric(v);
+    correspondence_.resize(mesh_.n_vertices());
+    for (const VH v : mesh_.vertices()) {
+      quadrics_[at(v.idx())] = initial_quadric(v);
+      correspondence_[at(v.idx())] = surface_.nearest_star_vertex(position(v));
+    }
     keys_.assign(mesh_.n_edges(), Key{});
     queued_.assign(mesh_.n_edges(), false);
     for (const EH e : mesh_.edges()) refresh(e);
@@ -139,10 +150,26 @@ class Decimator {
     return n;
   }
 
-  //! The merged vertex's position for collapsing (a, b), a < b, with quadric q = Q_a + Q_b.
-  Vec3 placement(VH a, VH b, const Quadric& q) const {
-    if (pinned(a)) return position(a);
-    if (pinned(b)) return position(b);
+  //! The merged vertex's position and correspondence for collapsing (a, b), a < b, with quadric
+  //! q = Q_a + Q_b: the quadric's target projected onto the surface (ALGORITHM.md 4.3).
+  Placement placement(VH a, VH b, const Quadric& q) const {
+    if (pinned(a)) return {position(a), correspondence_[at(a.idx())]};
+    if (pinned(b)) return {position(b), correspondence_[at(b.idx())]};
+    const Vec3 target = unprojected_target(a, b, q);
+    const VertexIndex ca = correspondence_[at(a.idx())];
+    const VertexIndex cb = correspondence_[at(b.idx())];
+    const numeric::SurfaceStars::Projection from_a = surface_.project(target, ca);
+    const numeric::SurfaceStars::Projection from_b = surface_.project(target, cb);
+    const Vec3 p = from_b.distance2 < from_a.distance2 ? from_b.point : from_a.point;
+    const numeric::SurfaceStars::Nearest near_a = surface_.nearest_in_star(ca, p);
+    const numeric::SurfaceStars::Nearest near_b = surface_.nearest_in_star(cb, p);
+    const bool b_nearer = near_b.distance2 < near_a.distance2 ||
+                          (near_b.distance2 == near_a.distance2 && near_b.vertex < near_a.vertex);
+    return {p, b_nearer ? near_b.vertex : near_a.vertex};
+  }
+
+  //! Where the quadric wants the merged vertex, before projection.
+  Vec3 unprojected_target(VH a, VH b, const Quadric& q) const {
     const Vec3 pa = position(a);
     const Vec3 pb = position(b);
     const Vec3 mid = (pa + pb) * 0.5;
@@ -205,9 +232,9 @@ class Decimator {
     if (common != 2) return result;
     const Quadric q = quadrics_[at(a.idx())] + quadrics_[at(b.idx())];
     result.placement = placement(a, b, q);
-    if (!geometry_ok(a, b, result.placement)) return result;
+    if (!geometry_ok(a, b, result.placement.position)) return result;
     result.allowed = true;
-    result.cost = numeric::evaluate(q, result.placement) +
+    result.cost = numeric::evaluate(q, result.placement.position) +
                   options_.length_weight * squared_norm(position(b) - position(a));
     return result;
   }
@@ -261,7 +288,8 @@ class Decimator {
     for (const EH e : mesh_.ve_range(b)) dequeue(e);
     quadrics_[at(survivor.idx())] = quadrics_[at(a.idx())] + quadrics_[at(b.idx())];
     mesh_.collapse(mesh_.find_halfedge(removed, survivor));
-    mesh_.set_point(survivor, to_point(evaluation.placement));
+    mesh_.set_point(survivor, to_point(evaluation.placement.position));
+    correspondence_[at(survivor.idx())] = evaluation.placement.correspondence;
     for (const EH e : edges_near({survivor, u1, u2})) refresh(e);
     if (options_.check_invariants) check("collapse");
   }
@@ -360,7 +388,9 @@ class Decimator {
 
   Mesh& mesh_;
   const DecimateOptions& options_;
+  const numeric::SurfaceStars surface_;
   std::vector<Quadric> quadrics_;
+  std::vector<VertexIndex> correspondence_;
   std::vector<Key> keys_;
   std::vector<bool> queued_;
   std::set<Key> queue_;
@@ -379,7 +409,11 @@ DecimateResult decimate(Mesh& mesh, const DecimateOptions& options) {
                                   std::to_string(valence) + (mesh.is_boundary(v) ? " on a boundary" : ""));
     }
   }
-  return Decimator(mesh, options).run();
+  if (options.surface != nullptr) {
+    if (options.surface->triangles.empty()) throw std::invalid_argument("decimate: the surface has no triangle");
+    return Decimator(mesh, options, *options.surface).run();
+  }
+  return Decimator(mesh, options, to_soup(mesh)).run();
 }
 
 }  // namespace mesh567::reference

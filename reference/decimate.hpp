@@ -24,6 +24,9 @@ struct DecimateOptions {
   //! it takes part in, and an edge between two pinned vertices never collapses. The pipeline pins the
   //! input's feature vertices (enhance.hpp) so that geometry enhancement finds them where they were.
   std::vector<bool> pinned;
+  //! The surface every collapse's placement is projected onto, so that vertices stay on it (the pipeline
+  //! passes its input); nullptr means the mesh itself as decimation starts. Must outlive the call.
+  const TriangleSoup* surface = nullptr;
   //! Test mode: after every collapse and flip, check the mesh (validate), every valence in 5..7 and
   //! every cached edge cost and admissibility against a fresh evaluation; throw std::logic_error on a
   //! violation. O(E) per operation.

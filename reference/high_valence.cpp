@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <stdexcept>
+
+#include "core/numeric/flattened_star.hpp"
 
 namespace mesh567::reference {
 namespace {
@@ -60,26 +63,29 @@ std::vector<VertexHandle> split(Mesh& mesh, VertexHandle p, const std::vector<Ve
   return next;
 }
 
-// Jacobi iterations of u ← (α·u + Σ neighbours) / (α + deg u) over the new vertices only, neighbours
-// summed in ascending index (ALGORITHM.md §3.4).
-void relax(Mesh& mesh, const std::vector<VertexHandle>& moving, const HighValenceOptions& options) {
+// Relaxes the new vertices in the pivot's flattened star and lifts them onto the star's triangles
+// (ALGORITHM.md §3.4): `ring` is the pivot's ring before its first split, r_0 its smallest index.
+void relax(Mesh& mesh, VertexHandle pivot, const std::vector<VertexHandle>& ring,
+           const std::vector<VertexHandle>& moving, const HighValenceOptions& options) {
   const int iterations = std::max(options.relaxation_iterations, static_cast<int>((moving.size() + 1) / 2));
-  std::vector<std::vector<VertexHandle>> neighbours;
+  std::map<VertexHandle, numeric::StarVertex> role;
+  for (std::size_t j = 0; j < ring.size(); ++j) role[ring[j]] = {numeric::StarVertex::Kind::ring, j};
+  for (std::size_t i = 0; i < moving.size(); ++i) role[moving[i]] = {numeric::StarVertex::Kind::added, i};
+  role[pivot] = {numeric::StarVertex::Kind::pivot, 0};
+  std::vector<std::vector<numeric::StarVertex>> neighbours;
   for (const VertexHandle u : moving) {
     std::vector<VertexHandle> n;
     for (const VertexHandle w : mesh.vv_range(u)) n.push_back(w);
     std::sort(n.begin(), n.end());
-    neighbours.push_back(n);
+    std::vector<numeric::StarVertex> roles;
+    for (const VertexHandle w : n) roles.push_back(role.at(w));
+    neighbours.push_back(std::move(roles));
   }
-  std::vector<Vec3> next(moving.size());
-  for (int it = 0; it < iterations; ++it) {
-    for (std::size_t i = 0; i < moving.size(); ++i) {
-      Vec3 sum = options.alpha * to_vec3(mesh.point(moving[i]));
-      for (const VertexHandle w : neighbours[i]) sum = sum + to_vec3(mesh.point(w));
-      next[i] = sum / (options.alpha + static_cast<double>(neighbours[i].size()));
-    }
-    for (std::size_t i = 0; i < moving.size(); ++i) mesh.set_point(moving[i], to_point(next[i]));
-  }
+  std::vector<Vec3> ring_positions;
+  for (const VertexHandle r : ring) ring_positions.push_back(to_vec3(mesh.point(r)));
+  const std::vector<Vec3> relaxed =
+      numeric::relax_on_star(neighbours, to_vec3(mesh.point(pivot)), ring_positions, options.alpha, iterations);
+  for (std::size_t i = 0; i < moving.size(); ++i) mesh.set_point(moving[i], to_point(relaxed[i]));
 }
 
 }  // namespace
@@ -93,7 +99,8 @@ HighValenceResult remove_high_valence(Mesh& mesh, const HighValenceOptions& opti
     const auto h = static_cast<int>(mesh.valence(p));
     if (h <= 7) continue;
     PivotSplit record{index(p), h, {}};
-    std::vector<VertexHandle> ring = oriented_ring(mesh, p);
+    const std::vector<VertexHandle> original_ring = oriented_ring(mesh, p);
+    std::vector<VertexHandle> ring = original_ring;
     std::vector<VertexHandle> added;
     std::size_t start = 0;  // the first arc starts at the ring's smallest index
     while (ring.size() > 7) {
@@ -103,7 +110,7 @@ HighValenceResult remove_high_valence(Mesh& mesh, const HighValenceOptions& opti
       record.new_vertices.push_back(index(u));
       start = ring.size() - 3;  // the next arc: [b', b, u, f, f', f''] around the last new vertex
     }
-    relax(mesh, added, options);
+    relax(mesh, p, original_ring, added, options);
     result.vertices_added += added.size();
     result.pivots.push_back(std::move(record));
   }

@@ -2,7 +2,7 @@
 // closed meshes of genus 0-10, the stress families, several components and CGAL's real meshes up to
 // 20K faces, with random stop stages, decimation and enhancement on or off and random targets, both
 // give the same output soup bit for bit, the same stop reason, the same subdivision flag and the same
-// per-stage vertex and face counts; both reject an invalid input with std::invalid_argument.
+// per-stage vertex and face counts, every output vertex lies on the input surface; both reject an invalid input with std::invalid_argument.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
@@ -15,6 +15,7 @@
 #include "verify/optimized/real_meshes.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
 #include "verify/support/mesh_invariants.hpp"
+#include "verify/support/surface_distance.hpp"
 
 namespace mesh567::optimized {
 namespace {
@@ -23,6 +24,12 @@ std::string compare_remesh(const TriangleSoup& input, const RemeshOptions& optio
   const RemeshResult ref = reference::remesh(input, options);
   const RemeshResult opt = remesh(input, options);
   if (auto d = verify::first_difference(opt.mesh, ref.mesh); !d.empty()) return d;
+  // The theorem's surface promise, on the optimized output too (every stage, ALGORITHM.md 5.6); by brute
+  // force, so on the generated meshes, not the real ones.
+  if (input.triangles.size() * opt.mesh.positions.size() <= 5'000'000 &&
+      !verify::positions_off_surface(opt.mesh, input).empty()) {
+    return "a vertex is off the input surface";
+  }
   if (opt.stop_reason != ref.stop_reason) return "stop reason " + opt.stop_reason + " vs " + ref.stop_reason;
   if (opt.subdivided != ref.subdivided) return "subdivided flag differs";
   if (opt.stages.size() != ref.stages.size()) return "stage count differs";

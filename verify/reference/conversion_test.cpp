@@ -1,7 +1,7 @@
 // Phases 1–3 together (convert_to_567): on every input — Platonic solids, bipyramids up to apex valence
 // 200, generated closed meshes of genus 0–10, the stress families and CGAL's real meshes — the result is a
 // valid closed mesh with the input's Euler characteristic in which every vertex has valence 5, 6 or 7,
-// and converting twice gives the same soup.
+// no vertex leaves the input surface, and converting twice gives the same soup.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
@@ -19,6 +19,7 @@
 #include "reference/convert.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
 #include "verify/support/mesh_invariants.hpp"
+#include "verify/support/surface_distance.hpp"
 
 namespace mesh567::reference {
 namespace {
@@ -82,6 +83,15 @@ RC_GTEST_PROP(Conversion, FiveSixSevenOnClosedMeshesOfAnyGenus, ()) {
 RC_GTEST_PROP(Conversion, FiveSixSevenOnStressMeshes, ()) {
   const TriangleSoup input = *rc::gen::resize(property_size(30), verify::stress_mesh());
   RC_ASSERT(violation(input, convert(input)) == "");
+}
+
+// Zero error for phases 1-2 and the lift of §3.4 for phase 3: no vertex leaves the input surface, which is
+// what lets decimation and enhancement keep every vertex on it.
+RC_GTEST_PROP(Conversion, EveryVertexStaysOnTheInputSurface, ()) {
+  const TriangleSoup input = *rc::gen::resize(property_size(20), verify::any_mesh());
+  const Converted c = convert(input);
+  RC_TAG(c.result.high_valence.pivots.empty() ? "no pivot" : "pivots");
+  RC_ASSERT(verify::positions_off_surface(c.output, input).empty());
 }
 
 RC_GTEST_PROP(Conversion, Deterministic, ()) {

@@ -1,6 +1,7 @@
 // 5-6-7-preserving decimation: the mesh stays valid and 5-6-7 after every collapse and flip (checking
-// mode), topology is kept, the stop reason is true, pinned vertices stay put, and the result depends on
-// vertex indices and positions only, not on OpenMesh's face or edge numbering.
+// mode), topology is kept, the stop reason is true, pinned vertices stay put, every vertex stays on the
+// surface it started on, and the result depends on vertex indices and positions only, not on OpenMesh's
+// face or edge numbering.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
@@ -21,6 +22,7 @@
 #include "verify/support/closed_mesh_generators.hpp"
 #include "verify/support/editable_mesh.hpp"
 #include "verify/support/mesh_invariants.hpp"
+#include "verify/support/surface_distance.hpp"
 
 namespace mesh567::reference {
 namespace {
@@ -100,6 +102,8 @@ std::string run_problem(const TriangleSoup& input, const DecimateOptions& option
   if (!validate(run.output).valid) return "output is not a valid closed manifold";
   if (valence_count_outside_567(run.output) != 0U) return "output is not 5-6-7";
   if (euler_characteristic(run.output) != euler_characteristic(input)) return "Euler characteristic changed";
+  // The default surface is the input itself: every placement is projected onto it (ALGORITHM.md 4.3).
+  if (!verify::positions_off_surface(run.output, input).empty()) return "a vertex left the surface";
   if (r.stop_reason == kTargetReached) {
     if (r.faces_after > options.target_faces) return "target_reached above the target";
   } else if (r.stop_reason == kNoFlipPossible) {
@@ -245,7 +249,8 @@ TEST(Decimate, ConvertedMeshesComeBackNearTheirInputSize) {
   // Conversion multiplies the face count by about 9 (1-to-9 subdivision); decimation pins the input's
   // feature vertices, as the pipeline does. The voxel pretzels' right angles and the bipyramid's two
   // valence-30 apices leave regions too sharp for flips, so it stops short of the input size there, but
-  // not far from it.
+  // not far from it. (The bipyramid ends at 4.07 times its 60 faces since placements are projected onto
+  // the surface; at most 4 times before.)
   for (const TriangleSoup& input : {verify::pretzel(2, 2), verify::pretzel(3, 3), verify::bipyramid(30)}) {
     Mesh mesh = to_openmesh(input);
     convert_to_567(mesh);
@@ -257,7 +262,7 @@ TEST(Decimate, ConvertedMeshesComeBackNearTheirInputSize) {
     EXPECT_TRUE(validate(output).valid);
     EXPECT_EQ(valence_count_outside_567(output), 0U);
     EXPECT_EQ(euler_characteristic(output), euler_characteristic(input));
-    EXPECT_LE(result.faces_after, 4 * input.triangles.size()) << result.faces_before << " converted faces";
+    EXPECT_LE(2 * result.faces_after, 9 * input.triangles.size()) << result.faces_before << " converted faces";
     std::printf("input %zu faces, converted %zu, decimated %zu: %zu collapses, %zu flips in %zu passes, %s\n",
                 input.triangles.size(), result.faces_before, result.faces_after, result.collapses, result.flips,
                 result.flip_passes, result.stop_reason.c_str());

@@ -22,29 +22,13 @@
 #include "reference/decimate.hpp"
 #include "reference/enhance.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
+#include "verify/support/surface_distance.hpp"
 
 namespace mesh567::reference {
 namespace {
 
-double bounding_box_diagonal(const TriangleSoup& soup) {
-  Vec3 lo = soup.positions.front();
-  Vec3 hi = soup.positions.front();
-  for (const Vec3& p : soup.positions) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-  }
-  return norm(hi - lo);
-}
-
-double distance_to_surface(const Vec3& p, const TriangleSoup& surface) {
-  double best = std::numeric_limits<double>::infinity();
-  for (const Triangle& t : surface.triangles) {
-    const Vec3 c = numeric::closest_point_on_triangle(p, surface.positions[t[0]], surface.positions[t[1]],
-                                                      surface.positions[t[2]]);
-    best = std::min(best, norm(p - c));
-  }
-  return best;
-}
+using verify::bounding_box_diagonal;
+using verify::distance_to_surface;
 
 double mean_edge_length(const TriangleSoup& soup) {
   double sum = 0.0;
@@ -263,17 +247,20 @@ EnhanceResult check_pipeline(const TriangleSoup& input) {
   DecimateOptions decimate_options;
   decimate_options.target_faces = input.triangles.size();
   decimate_options.pinned = feature;
+  decimate_options.surface = &input;
   decimate(mesh, decimate_options);
   const TriangleSoup before = to_soup(mesh);
   RC_ASSERT(validate(before).valid);
+  // Conversion and decimation leave every vertex on the input (ALGORITHM.md 3.4, 4.3), so that the
+  // guard's refusals below never strand one off it.
+  RC_ASSERT(verify::positions_off_surface(before, input).empty());
   const std::vector<Mesh::VertexHandle> live = live_vertices(mesh);
   const Mesh decimated = mesh;
   const EnhanceResult result = enhance(mesh, input, {});
   const TriangleSoup after = to_soup(mesh);
 
   RC_ASSERT(validate(after).valid);
-  const std::size_t off_surface = check_enhanced(before, after, input, live, feature, result);
-  RC_CLASSIFY(off_surface > 0, "guard kept a vertex off the surface");
+  RC_ASSERT(check_enhanced(before, after, input, live, feature, result) == 0U);
   // to_soup starts every face at its smallest vertex, so these are the canonical corners of 0.3.
   for (const Triangle& t : after.triangles) {
     if (numeric::is_degenerate(before.positions[t[0]], before.positions[t[1]], before.positions[t[2]])) continue;

@@ -7,6 +7,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -15,6 +16,7 @@
 #include "reference/subdivide.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
 #include "verify/support/mesh_invariants.hpp"
+#include "verify/support/surface_distance.hpp"
 
 namespace mesh567::reference {
 namespace {
@@ -51,9 +53,17 @@ std::string violation(const TriangleSoup& input, const Phase3& r) {
     if (!pivots.count(s.pivot) || static_cast<int>(before[s.pivot].size()) != s.input_valence) return "wrong pivot";
     const int h = s.input_valence;
     if (static_cast<int>(s.new_vertices.size()) != (h - 2) / 3 - 1) return "not floor((h-2)/3)-1 new vertices";
+    TriangleSoup star{input.positions, {}, {}};
+    for (const Triangle& t : input.triangles) {
+      if (std::find(t.begin(), t.end(), s.pivot) != t.end()) star.triangles.push_back(t);
+    }
+    const double tolerance = 1e-12 * verify::bounding_box_diagonal(input);
     for (VertexIndex u : s.new_vertices) {
       if (u < n || after[u].size() != 7) return "a new vertex does not have valence 7";
       if (r.output.positions[u] == input.positions[s.pivot]) return "a new vertex was not relaxed";
+      if (verify::distance_to_surface(r.output.positions[u], star) > tolerance) {
+        return "new vertex " + std::to_string(u) + " is not on its pivot's star";
+      }
     }
     if (after[s.pivot].size() < 5 || after[s.pivot].size() > 7) return "a pivot ends outside 5-7";
     added += s.new_vertices.size();
@@ -107,28 +117,111 @@ TEST(HighValence, ApexValence200) {
   }
 }
 
-// ALGORITHM.md §3.4 recomputed from the output's topology: every new vertex starts at its pivot and
-// Jacobi iterations with neighbours summed in ascending index must reproduce the output bit for bit.
-TEST(HighValence, RelaxationFollowsTheStatedFormula) {
-  const TriangleSoup input = prepared(verify::bipyramid(40));
-  const Phase3 r = run(input);
-  const auto n = one_rings(r.output);
-  ASSERT_FALSE(r.result.pivots.empty());
-  for (const PivotSplit& s : r.result.pivots) {
-    std::map<VertexIndex, Vec3> at;
-    for (VertexIndex u : s.new_vertices) at[u] = input.positions[s.pivot];
-    const auto position = [&](VertexIndex q) { return at.count(q) ? at.at(q) : r.output.positions[q]; };
-    const int iterations = static_cast<int>((s.new_vertices.size() + 1) / 2);
-    for (int it = 0; it < iterations; ++it) {
-      std::map<VertexIndex, Vec3> next;
-      for (VertexIndex u : s.new_vertices) {
-        Vec3 sum = 50.0 * position(u);
-        for (VertexIndex q : n[u]) sum = sum + position(q);  // std::set: ascending
-        next[u] = sum / (50.0 + static_cast<double>(n[u].size()));
+using Plane = std::map<VertexIndex, std::pair<double, double>>;
+
+//! ALGORITHM.md §3.4's Jacobi iterations from the origin, in the given placement of the pivot and ring.
+Plane relaxed(Plane plane, const PivotSplit& s, const std::vector<std::set<VertexIndex>>& n) {
+  for (VertexIndex u : s.new_vertices) plane[u] = {0.0, 0.0};
+  const int iterations = static_cast<int>((s.new_vertices.size() + 1) / 2);
+  for (int it = 0; it < iterations; ++it) {
+    Plane next;
+    for (VertexIndex u : s.new_vertices) {
+      double x = 50.0 * plane[u].first;
+      double y = 50.0 * plane[u].second;
+      for (VertexIndex q : n[u]) {  // std::set: ascending
+        x += plane.at(q).first;
+        y += plane.at(q).second;
       }
-      at = next;
+      const double weight = 50.0 + static_cast<double>(n[u].size());
+      next[u] = {x / weight, y / weight};
     }
-    for (VertexIndex u : s.new_vertices) EXPECT_EQ(r.output.positions[u], at.at(u)) << "new vertex " << u;
+    for (const auto& [u, at] : next) plane[u] = at;
+  }
+  return plane;
+}
+
+struct Located {
+  std::size_t sector = 0;
+  double l1 = 0.0;
+  double l2 = 0.0;
+  double least = -1.0;
+};
+
+Located locate(const std::pair<double, double>& u, const Plane& plane, const std::vector<VertexIndex>& ring) {
+  Located best;
+  for (std::size_t j = 0; j < ring.size(); ++j) {
+    const auto [ax, ay] = plane.at(ring[j]);
+    const auto [bx, by] = plane.at(ring[(j + 1) % ring.size()]);
+    const double d = ax * by - ay * bx;
+    const double l1 = (u.first * by - u.second * bx) / d;
+    const double l2 = (ax * u.second - ay * u.first) / d;
+    const double least = std::min({l1, l2, (1.0 - l1) - l2});
+    if (j == 0 || least > best.least) best = {j, l1, l2, least};
+    if (best.least >= 0.0) break;
+  }
+  return best;
+}
+
+// ALGORITHM.md §3.4 recomputed from the output's topology and the input positions: the new vertices are
+// relaxed from the pivot in the unfolded ring (true spoke lengths, corner angles scaled to a full turn),
+// or in the regular one when the star does not unfold or a point lands outside it, and lifted onto the
+// sector that holds them; the output must agree bit for bit. The bipyramid's apices are cones, so their
+// stars really are unfolded.
+TEST(HighValence, RelaxationFollowsTheStatedFormula) {
+  for (const int apex : {8, 9, 13, 40}) {
+    SCOPED_TRACE(apex);
+    const TriangleSoup input = prepared(verify::bipyramid(apex));
+    const Phase3 r = run(input);
+    const auto n = one_rings(r.output);
+    ASSERT_FALSE(r.result.pivots.empty());
+    for (const PivotSplit& s : r.result.pivots) {
+      // The input ring in orientation order: the face (pivot, r_j, r_{j+1}) gives r_{j+1} after r_j.
+      std::map<VertexIndex, VertexIndex> after_in_ring;
+      for (const Triangle& t : input.triangles) {
+        for (std::size_t k = 0; k < 3; ++k) {
+          if (t[k] == s.pivot) after_in_ring[t[(k + 1) % 3]] = t[(k + 2) % 3];
+        }
+      }
+      std::vector<VertexIndex> ring{after_in_ring.begin()->first};
+      while (after_in_ring.at(ring.back()) != ring.front()) ring.push_back(after_in_ring.at(ring.back()));
+      const std::size_t size = ring.size();
+      const Vec3 p = input.positions[s.pivot];
+
+      std::vector<double> corner(size);
+      double total = 0.0;
+      for (std::size_t j = 0; j < size; ++j) {
+        const Vec3 e = input.positions[ring[j]] - p;
+        const Vec3 f = input.positions[ring[(j + 1) % size]] - p;
+        corner[j] = std::atan2(norm(cross(e, f)), dot(e, f));
+        total += corner[j];
+      }
+      Plane unfolded{{s.pivot, {0.0, 0.0}}};
+      double turned = 0.0;
+      bool unfolds = total > 0.0;
+      for (std::size_t j = 0; j < size && unfolds; ++j) {
+        const double radius = norm(input.positions[ring[j]] - p);
+        unfolds = radius > 0.0 && 2.0 * corner[j] < total;
+        const double angle = (turned * 6.283185307179586) / total;
+        unfolded[ring[j]] = {radius * std::cos(angle), radius * std::sin(angle)};
+        turned += corner[j];
+      }
+      Plane regular{{s.pivot, {0.0, 0.0}}};
+      for (std::size_t j = 0; j < size; ++j) {
+        const double angle = (6.283185307179586 * static_cast<double>(j)) / static_cast<double>(size);
+        regular[ring[j]] = {std::cos(angle), std::sin(angle)};
+      }
+      ASSERT_TRUE(unfolds);
+      Plane plane = relaxed(unfolded, s, n);
+      const bool all_held = std::all_of(s.new_vertices.begin(), s.new_vertices.end(),
+                                        [&](VertexIndex u) { return locate(plane.at(u), plane, ring).least >= 0.0; });
+      if (!all_held) plane = relaxed(regular, s, n);
+      for (VertexIndex u : s.new_vertices) {
+        const Located at = locate(plane.at(u), plane, ring);
+        const Vec3 expected = (p + at.l1 * (input.positions[ring[at.sector]] - p)) +
+                              at.l2 * (input.positions[ring[(at.sector + 1) % size]] - p);
+        EXPECT_EQ(r.output.positions[u], expected) << "new vertex " << u;
+      }
+    }
   }
 }
 
