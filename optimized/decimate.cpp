@@ -223,7 +223,18 @@ class Decimator {
     if (common_neighbours(ring_a, ring_b) != 2) return result;
     const Quadric q = quadrics_[a] + quadrics_[b];
     result.placement = placement(a, b, q);
-    if (!geometry_ok(a, ring_a, b, ring_b, result.placement.position)) return result;
+    if (!geometry_ok(a, ring_a, b, ring_b, result.placement.position)) {
+      if (pinned(a) || pinned(b)) return result;
+      const Placement at_a{position(a), correspondence_[a]};
+      const Placement at_b{position(b), correspondence_[b]};
+      if (geometry_ok(a, ring_a, b, ring_b, at_a.position)) {
+        result.placement = at_a;
+      } else if (geometry_ok(a, ring_a, b, ring_b, at_b.position)) {
+        result.placement = at_b;
+      } else {
+        return result;
+      }
+    }
     result.allowed = true;
     result.cost = numeric::evaluate(q, result.placement.position) + options_.length_weight * squared_norm(position(b) - position(a));
     return result;

@@ -232,7 +232,20 @@ class Decimator {
     if (common != 2) return result;
     const Quadric q = quadrics_[at(a.idx())] + quadrics_[at(b.idx())];
     result.placement = placement(a, b, q);
-    if (!geometry_ok(a, b, result.placement.position)) return result;
+    if (!geometry_ok(a, b, result.placement.position)) {
+      // Where the projected target turns a face over (typically across a crease), an endpoint often
+      // does not: it is on the surface already.
+      if (pinned(a) || pinned(b)) return result;
+      const Placement at_a{position(a), correspondence_[at(a.idx())]};
+      const Placement at_b{position(b), correspondence_[at(b.idx())]};
+      if (geometry_ok(a, b, at_a.position)) {
+        result.placement = at_a;
+      } else if (geometry_ok(a, b, at_b.position)) {
+        result.placement = at_b;
+      } else {
+        return result;
+      }
+    }
     result.allowed = true;
     result.cost = numeric::evaluate(q, result.placement.position) +
                   options_.length_weight * squared_norm(position(b) - position(a));
