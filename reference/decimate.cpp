@@ -155,17 +155,9 @@ class Decimator {
   Placement placement(VH a, VH b, const Quadric& q) const {
     if (pinned(a)) return {position(a), correspondence_[at(a.idx())]};
     if (pinned(b)) return {position(b), correspondence_[at(b.idx())]};
-    const Vec3 target = unprojected_target(a, b, q);
-    const VertexIndex ca = correspondence_[at(a.idx())];
-    const VertexIndex cb = correspondence_[at(b.idx())];
-    const numeric::SurfaceStars::Projection from_a = surface_.project(target, ca);
-    const numeric::SurfaceStars::Projection from_b = surface_.project(target, cb);
-    const Vec3 p = from_b.distance2 < from_a.distance2 ? from_b.point : from_a.point;
-    const numeric::SurfaceStars::Nearest near_a = surface_.nearest_in_star(ca, p);
-    const numeric::SurfaceStars::Nearest near_b = surface_.nearest_in_star(cb, p);
-    const bool b_nearer = near_b.distance2 < near_a.distance2 ||
-                          (near_b.distance2 == near_a.distance2 && near_b.vertex < near_a.vertex);
-    return {p, b_nearer ? near_b.vertex : near_a.vertex};
+    const numeric::SurfaceStars::Landing landing =
+        surface_.land(unprojected_target(a, b, q), correspondence_[at(a.idx())], correspondence_[at(b.idx())]);
+    return {landing.point, landing.correspondence};
   }
 
   //! Where the quadric wants the merged vertex, before projection.

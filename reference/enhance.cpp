@@ -3,75 +3,18 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
-#include <utility>
 
 #include "core/canonical_triangle.hpp"
-#include "core/numeric/closest_point.hpp"
 #include "core/numeric/face_geometry.hpp"
-#include "core/numeric/nearest_vertex.hpp"
+#include "core/numeric/surface_stars.hpp"
 #include "core/validate.hpp"
 
 namespace mesh567::reference {
 namespace {
 
 using VH = Mesh::VertexHandle;
-
-//! The input surface seen from its vertices: the incident triangles (canonical corners, in ascending
-//! order of their sorted corner triples) and the neighbours (ascending) of every input vertex.
-struct InputStars {
-  std::vector<std::vector<Triangle>> triangles;
-  std::vector<std::vector<VertexIndex>> neighbours;
-
-  explicit InputStars(const TriangleSoup& soup)
-      : triangles(soup.positions.size()), neighbours(soup.positions.size()) {
-    std::vector<Triangle> faces;
-    for (const Triangle& t : soup.triangles) faces.push_back(canonical(t));
-    std::sort(faces.begin(), faces.end(), [](const Triangle& l, const Triangle& r) { return sorted(l) < sorted(r); });
-    for (const Triangle& t : faces) {
-      for (std::size_t i = 0; i < 3; ++i) {
-        triangles[t[i]].push_back(t);
-        neighbours[t[i]].push_back(t[(i + 1) % 3]);
-        neighbours[t[i]].push_back(t[(i + 2) % 3]);
-      }
-    }
-    for (auto& n : neighbours) {
-      std::sort(n.begin(), n.end());
-      n.erase(std::unique(n.begin(), n.end()), n.end());
-    }
-  }
-};
-
-//! The closest point to q on the triangles of `star`, the earlier triangle on a tie of squared distance.
-Vec3 project(const Vec3& q, const std::vector<Triangle>& star, const std::vector<Vec3>& positions) {
-  Vec3 best{};
-  double best_distance2 = std::numeric_limits<double>::infinity();
-  for (const Triangle& t : star) {
-    const Vec3 c = numeric::closest_point_on_triangle(q, positions[t[0]], positions[t[1]], positions[t[2]]);
-    const double distance2 = squared_norm(q - c);
-    if (distance2 < best_distance2) {
-      best = c;
-      best_distance2 = distance2;
-    }
-  }
-  return best;
-}
-
-//! Among input vertex c and then its neighbours, the one nearest to p, the smaller index on a tie.
-VertexIndex nearest_in_star(VertexIndex c, const Vec3& p, const InputStars& stars, const std::vector<Vec3>& positions) {
-  VertexIndex best = c;
-  double best_distance2 = squared_norm(positions[c] - p);
-  for (const VertexIndex w : stars.neighbours[c]) {
-    const double distance2 = squared_norm(positions[w] - p);
-    if (distance2 < best_distance2 || (distance2 == best_distance2 && w < best)) {
-      best = w;
-      best_distance2 = distance2;
-    }
-  }
-  return best;
-}
 
 //! The fold guard: true when every face around v, with v at x and its other corners at `current`,
 //! is not degenerate and its area vector has a positive dot product with the one it has at `current`.
@@ -114,27 +57,15 @@ EnhanceResult enhance(Mesh& mesh, const TriangleSoup& input_surface, const Enhan
     ++result.fixed_vertices;
   }
 
-  const InputStars stars(input_surface);
+  const numeric::SurfaceStars stars(input_surface);
   std::vector<VertexIndex> correspondence(slots, 0);
-  {
-    // A vertex no input face uses has no triangles to project onto, so it is never a correspondence.
-    std::vector<VertexIndex> referenced;
-    std::vector<Vec3> points;
-    for (std::size_t j = 0; j < input_surface.positions.size(); ++j) {
-      if (stars.triangles[j].empty()) continue;
-      referenced.push_back(static_cast<VertexIndex>(j));
-      points.push_back(input_surface.positions[j]);
-    }
-    const numeric::NearestVertexGrid grid(std::move(points));
-    for (const VH v : mesh.vertices()) {
-      const std::size_t i = static_cast<std::size_t>(v.idx());
-      if (!fixed[i]) correspondence[i] = referenced[grid.nearest(to_vec3(mesh.point(v)))];
-    }
+  for (const VH v : mesh.vertices()) {
+    const std::size_t i = static_cast<std::size_t>(v.idx());
+    if (!fixed[i]) correspondence[i] = stars.nearest_star_vertex(to_vec3(mesh.point(v)));
   }
 
   // Every proposal is computed from the positions at the start of the iteration (Jacobi), so the
   // visit order only matters in the acceptance pass, which is by ascending index.
-  const std::vector<Vec3>& input_positions = input_surface.positions;
   std::vector<Vec3> start(slots);
   std::vector<Vec3> accepted(slots);
   std::vector<Vec3> proposed(slots);
@@ -153,8 +84,8 @@ EnhanceResult enhance(Mesh& mesh, const TriangleSoup& input_surface, const Enhan
       const Vec3 centroid = sum / static_cast<double>(ring.size());
       const Vec3& p = start[i];
       const Vec3 relaxed = p + options.speed * (centroid - p);
-      proposed[i] = project(relaxed, stars.triangles[correspondence[i]], input_positions);
-      proposed_correspondence[i] = nearest_in_star(correspondence[i], proposed[i], stars, input_positions);
+      proposed[i] = stars.project(relaxed, correspondence[i]).point;
+      proposed_correspondence[i] = stars.nearest_in_star(correspondence[i], proposed[i]).vertex;
     }
 
     accepted = start;
@@ -168,10 +99,10 @@ EnhanceResult enhance(Mesh& mesh, const TriangleSoup& input_surface, const Enhan
       }
       // Staying on the surface where the vertex already is: for a vertex that an earlier move put on the
       // input this is nearly no move, so the guard rarely has to leave it where it was.
-      const Vec3 fallback = project(accepted[i], stars.triangles[correspondence[i]], input_positions);
+      const Vec3 fallback = stars.project(accepted[i], correspondence[i]).point;
       if (is_safe(mesh, v, fallback, accepted)) {
         accepted[i] = fallback;
-        correspondence[i] = nearest_in_star(correspondence[i], fallback, stars, input_positions);
+        correspondence[i] = stars.nearest_in_star(correspondence[i], fallback).vertex;
       } else {
         ++result.rejected_moves;
       }

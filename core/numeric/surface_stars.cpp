@@ -86,6 +86,17 @@ SurfaceStars::Nearest SurfaceStars::nearest_in_star(VertexIndex j, const Vec3& p
   return best;
 }
 
+SurfaceStars::Landing SurfaceStars::land(const Vec3& q, VertexIndex ca, VertexIndex cb) const {
+  const Projection from_a = project(q, ca);
+  const Projection from_b = project(q, cb);
+  const Vec3 p = from_b.distance2 < from_a.distance2 ? from_b.point : from_a.point;
+  const Nearest near_a = nearest_in_star(ca, p);
+  const Nearest near_b = nearest_in_star(cb, p);
+  const bool b_nearer =
+      near_b.distance2 < near_a.distance2 || (near_b.distance2 == near_a.distance2 && near_b.vertex < near_a.vertex);
+  return {p, b_nearer ? near_b.vertex : near_a.vertex};
+}
+
 VertexIndex SurfaceStars::nearest_star_vertex(const Vec3& q) const { return referenced_[grid_.nearest(q)]; }
 
 }  // namespace mesh567::numeric

@@ -40,6 +40,15 @@ class SurfaceStars {
   //! Among j and its neighbours, the vertex nearest to p, the smaller index on a tie.
   Nearest nearest_in_star(VertexIndex j, const Vec3& p) const;
 
+  //! Where decimation puts a merged vertex (ALGORITHM.md §4.3): q projected onto the star of ca and the
+  //! star of cb, ca's winning a tie, and the vertex of those two stars nearest to the result (the smaller
+  //! squared distance, then the smaller index) as its correspondence.
+  struct Landing {
+    Vec3 point;
+    VertexIndex correspondence = 0;
+  };
+  Landing land(const Vec3& q, VertexIndex ca, VertexIndex cb) const;
+
   //! The nearest vertex to q among those some triangle uses (an unreferenced vertex has no star to
   //! project onto), the smaller index on a tie.
   VertexIndex nearest_star_vertex(const Vec3& q) const;
