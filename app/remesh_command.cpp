@@ -1,3 +1,4 @@
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -155,6 +156,10 @@ void add_remesh_command(CLI::App& app) {
   command->add_option("--flip-flatness", args->options.flip_flatness, "Minimum normal dot product for a flip")
       ->check(CLI::Range(-1.0, 1.0))
       ->capture_default_str();
+  command->add_option("--feature-slide", args->options.feature_slide,
+                      "How far off their merged quadric two feature vertices may merge along a crease (0: never)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   command->add_option("--rigidity", args->options.rigidity, "Feature threshold r on face-normal dot products")
       ->check(CLI::Range(-1.0, 1.0))
       ->capture_default_str();
@@ -163,6 +168,23 @@ void add_remesh_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--iterations", args->options.iterations, "Enhancement iterations")
       ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  // A whole number of threads (decimal digits only, so "-1" is not read as 2^32 - 1, nor "010" as 8).
+  const CLI::Validator thread_count(
+      [](std::string& value) -> std::string {
+        unsigned threads = 0;
+        const char* end = value.data() + value.size();
+        const auto [stop, error] = std::from_chars(value.data(), end, threads);
+        if (value.empty() || error != std::errc{} || stop != end) {
+          return "expected a whole number of threads, 0 or more (0: all cores), got '" + value + "'";
+        }
+        value = std::to_string(threads);
+        return {};
+      },
+      "NONNEGATIVE");
+  command->add_option("--threads", args->options.threads,
+                      "Threads for the parallel steps of --impl optimized (0: all cores); the output is the same")
+      ->transform(thread_count)
       ->capture_default_str();
   command->add_flag("--weld", args->weld, "Merge exactly coincident vertices of indexed formats first");
   command->add_option("--max-faces", args->max_faces, "Reject inputs declaring more faces than this")

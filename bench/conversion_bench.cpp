@@ -34,7 +34,7 @@ void report(benchmark::State& state, const TriangleSoup& input, std::size_t outp
       benchmark::Counter(static_cast<double>(output_faces), benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void convert_optimized(benchmark::State& state, const TriangleSoup& input) {
+void convert_optimized(benchmark::State& state, const TriangleSoup& input, unsigned threads = 0) {
   if (input.triangles.empty()) {
     state.SkipWithError("input missing");
     return;
@@ -45,7 +45,9 @@ void convert_optimized(benchmark::State& state, const TriangleSoup& input) {
     state.PauseTiming();
     mesh = base;
     state.ResumeTiming();
-    optimized::convert_to_567(mesh);
+    optimized::ConvertOptions options;
+    options.subdivide.threads = threads;
+    optimized::convert_to_567(mesh, options);
     benchmark::DoNotOptimize(mesh.live_faces());
   }
   report(state, input, mesh.live_faces());
@@ -64,7 +66,10 @@ void convert_reference(benchmark::State& state, const TriangleSoup& input) {
   report(state, input, reference::to_soup(mesh).triangles.size());
 }
 
-void BM_ConvertOptimized_Sphere(benchmark::State& state) { convert_optimized(state, sphere(static_cast<std::size_t>(state.range(0)))); }
+// Arguments: faces, threads (SubdivideOptions::threads; the mesh is the same for every count).
+void BM_ConvertOptimized_Sphere(benchmark::State& state) {
+  convert_optimized(state, sphere(static_cast<std::size_t>(state.range(0))), static_cast<unsigned>(state.range(1)));
+}
 void BM_ConvertReference_Sphere(benchmark::State& state) { convert_reference(state, sphere(static_cast<std::size_t>(state.range(0)))); }
 void BM_ConvertOptimized_Torus(benchmark::State& state) { convert_optimized(state, torus()); }
 void BM_ConvertOptimized_Cgal(benchmark::State& state, const char* name) { convert_optimized(state, cgal_mesh(name)); }
@@ -82,7 +87,13 @@ BENCHMARK(BM_ConvertOptimized_Pretzel)->DenseRange(2, 5)->Unit(benchmark::kMilli
 BENCHMARK(BM_ConvertReference_Pretzel)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime();
 #endif
 
-BENCHMARK(BM_ConvertOptimized_Sphere)->Arg(20000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+// CPU time counts every thread (MeasureProcessCPUTime), so that 1 and 2 threads can be read side by side.
+BENCHMARK(BM_ConvertOptimized_Sphere)
+    ->ArgNames({"faces", "threads"})
+    ->ArgsProduct({{20000, 1000000}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 BENCHMARK(BM_ConvertReference_Sphere)->Arg(20000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ConvertOptimized_Torus)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_ConvertOptimized_Cgal, bunny00, "bunny00")->Unit(benchmark::kMillisecond)->UseRealTime();

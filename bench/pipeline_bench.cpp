@@ -24,14 +24,16 @@ double peak_rss_mb() {
 }
 
 template <typename Remesh>
-void run(benchmark::State& state, const TriangleSoup& input, Remesh remesh) {
+void run(benchmark::State& state, const TriangleSoup& input, Remesh remesh, unsigned threads = 0) {
   if (input.triangles.empty()) {
     state.SkipWithError("input missing");
     return;
   }
+  RemeshOptions options;
+  options.threads = threads;
   RemeshResult result;
   for (auto _ : state) {
-    result = remesh(input, RemeshOptions{});
+    result = remesh(input, options);
     benchmark::DoNotOptimize(result.mesh.triangles.data());
   }
   state.counters["input_faces"] = static_cast<double>(input.triangles.size());
@@ -48,8 +50,10 @@ const TriangleSoup& sphere(std::size_t faces) {
   return it->second;
 }
 
+// Arguments: faces, threads (RemeshOptions::threads; the output is the same for every count).
 void BM_PipelineOptimized_Sphere(benchmark::State& state) {
-  run(state, sphere(static_cast<std::size_t>(state.range(0))), optimized::remesh);
+  run(state, sphere(static_cast<std::size_t>(state.range(0))), optimized::remesh,
+      static_cast<unsigned>(state.range(1)));
 }
 void BM_PipelineReference_Sphere(benchmark::State& state) {
   run(state, sphere(static_cast<std::size_t>(state.range(0))), reference::remesh);
@@ -69,7 +73,14 @@ void BM_PipelineOptimized_Pretzel(benchmark::State& state) {
 BENCHMARK(BM_PipelineOptimized_Pretzel)->DenseRange(2, 5)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 #endif
 
-BENCHMARK(BM_PipelineOptimized_Sphere)->Arg(5000)->Arg(1000000)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+// CPU time counts every thread (MeasureProcessCPUTime), so that 1 and 2 threads can be read side by side.
+BENCHMARK(BM_PipelineOptimized_Sphere)
+    ->ArgNames({"faces", "threads"})
+    ->ArgsProduct({{5000, 1000000}, {1, 2}})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 BENCHMARK(BM_PipelineReference_Sphere)->Arg(5000)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PipelineOptimized_Torus)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_PipelineOptimized_Cgal, armadillo, "armadillo")->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -36,12 +36,19 @@ struct RemeshOptions {
   double alpha = 50.0;
   //! Decimation: minimum dot product of unit face normals around a flipped edge.
   double flip_flatness = 0.9;
+  //! Decimation: two feature vertices may merge along a crease when the merged quadric at one of them is
+  //! at most this times their squared distance (ALGORITHM.md 4.3 rule 3); 0 keeps every feature vertex.
+  double feature_slide = 0.3;
   //! Enhancement: an input vertex is a feature when two of its faces' normals have a dot product below this.
   double rigidity = 0.15;
   //! Enhancement: Laplacian step as a fraction of the way to the neighbours' centroid.
   double smooth_speed = 0.1;
   //! Enhancement: number of relax-and-project iterations.
   int iterations = 10;
+  //! Threads for the steps of optimized::remesh that run in parallel (building the 1-to-9 subdivision,
+  //! enhancement's proposals and first correspondences); 0 means std::thread::hardware_concurrency().
+  //! The output does not depend on it. reference::remesh ignores it and runs on one thread.
+  unsigned threads = 0;
   //! Test mode: check every invariant after every mutation (slow).
   bool check_invariants = false;
   //! Called after each stage, for progress reports on long runs; may be empty.

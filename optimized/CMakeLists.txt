@@ -4,7 +4,7 @@ file(GLOB MESH567_OPTIMIZED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_library(mesh567_optimized STATIC ${MESH567_OPTIMIZED_SOURCES})
 target_include_directories(mesh567_optimized PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 target_compile_options(mesh567_optimized PRIVATE ${MESH567_WARNINGS})
-target_link_libraries(mesh567_optimized PUBLIC mesh567_core)
+target_link_libraries(mesh567_optimized PUBLIC mesh567_core Threads::Threads)
 
 # The same pattern file the reference embeds (reference/patterns/low_valence_patterns.json, its single
 # source of truth), compiled in so that the library needs no data file at run time.

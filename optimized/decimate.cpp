@@ -29,6 +29,7 @@ std::array<Index, 3> canonical(Index a, Index b, Index c) {
 struct Placement {
   Vec3 position{};
   VertexIndex correspondence = 0;
+  bool keeps_b = false;  // the larger endpoint survives: it is pinned and the placement is its position
 };
 
 struct Evaluation {
@@ -125,8 +126,11 @@ class Decimator {
 
   // §4.3: the quadric's target projected onto the stars of the endpoints' correspondences.
   Placement placement(Index a, Index b, const Quadric& q) const {
-    if (pinned(a)) return {position(a), correspondence_[a]};
-    if (pinned(b)) return {position(b), correspondence_[b]};
+    const Placement at_a{position(a), correspondence_[a], false};
+    const Placement at_b{position(b), correspondence_[b], true};
+    if (pinned(a) && pinned(b)) return numeric::evaluate(q, at_b.position) < numeric::evaluate(q, at_a.position) ? at_b : at_a;
+    if (pinned(a)) return at_a;
+    if (pinned(b)) return at_b;
     const numeric::SurfaceStars::Landing landing =
         surface_.land(unprojected_target(a, b, q), correspondence_[a], correspondence_[b]);
     return {landing.point, landing.correspondence};
@@ -201,6 +205,13 @@ class Decimator {
     return common;
   }
 
+  // §4.3 rule 3: the crease slide test for an edge between two pinned vertices.
+  bool slides(Index a, Index b, const Quadric& q) const {
+    if (!(options_.slide_tolerance > 0.0)) return false;
+    const double error = std::min(numeric::evaluate(q, position(a)), numeric::evaluate(q, position(b)));
+    return error <= options_.slide_tolerance * squared_norm(position(b) - position(a));
+  }
+
   Evaluation evaluate(Index e) {
     Evaluation result;
     const Index h = ascending(e);
@@ -209,16 +220,16 @@ class Decimator {
     const int merged = valence_[a] + valence_[b] - 4;
     if (merged < 5 || merged > 7) return result;
     if (valence_[mesh_.opposite(h)] < 6 || valence_[mesh_.opposite(HalfEdgeMesh::twin(h))] < 6) return result;
-    if (pinned(a) && pinned(b)) return result;
     const Ring ring_a = ring_of(a);
     const Ring ring_b = ring_of(b);
     if (common_neighbours(ring_a, ring_b) != 2) return result;
     const Quadric q = quadrics_[a] + quadrics_[b];
+    if (pinned(a) && pinned(b) && !slides(a, b, q)) return result;
     result.placement = placement(a, b, q);
     if (!geometry_ok(a, ring_a, b, ring_b, result.placement.position)) {
       if (pinned(a) || pinned(b)) return result;
-      const Placement at_a{position(a), correspondence_[a]};
-      const Placement at_b{position(b), correspondence_[b]};
+      const Placement at_a{position(a), correspondence_[a], false};
+      const Placement at_b{position(b), correspondence_[b], false};
       if (geometry_ok(a, ring_a, b, ring_b, at_a.position)) {
         result.placement = at_a;
       } else if (geometry_ok(a, ring_a, b, ring_b, at_b.position)) {
@@ -326,7 +337,7 @@ class Decimator {
     const Index u1 = mesh_.opposite(h);
     const Index u2 = mesh_.opposite(HalfEdgeMesh::twin(h));
     const Evaluation evaluation = evaluate(e);
-    const Index survivor = pinned(b) ? b : a;
+    const Index survivor = evaluation.placement.keeps_b ? b : a;
     dequeue_around(a);
     dequeue_around(b);
     const int merged = valence_[a] + valence_[b] - 4;
@@ -477,8 +488,10 @@ class Decimator {
 }  // namespace
 
 DecimateResult decimate(HalfEdgeMesh& mesh, const DecimateOptions& options) {
-  if (!std::isfinite(options.flip_flatness) || !std::isfinite(options.length_weight) || options.length_weight < 0.0) {
-    throw std::invalid_argument("decimate: flip_flatness must be finite and length_weight finite and >= 0");
+  if (!std::isfinite(options.flip_flatness) || !std::isfinite(options.length_weight) || options.length_weight < 0.0 ||
+      !std::isfinite(options.slide_tolerance) || options.slide_tolerance < 0.0) {
+    throw std::invalid_argument(
+        "decimate: flip_flatness must be finite, length_weight and slide_tolerance finite and >= 0");
   }
   for (Index v = 0; v < mesh.vertex_slots(); ++v) {
     if (!mesh.vertex_live(v)) continue;

@@ -18,8 +18,11 @@ struct DecimateOptions {
   double flip_flatness = 0.9;
   //! Weight of the squared edge length added to the quadric error.
   double length_weight = 0.1;
-  //! Vertex i is pinned when i < pinned.size() and pinned[i]: never moved, never deleted.
+  //! Vertex i is pinned when i < pinned.size() and pinned[i]: never moved; deleted only by a crease slide.
   std::vector<bool> pinned;
+  //! §4.3 rule 3: two pinned vertices may merge when the merged quadric at one of them is at most this
+  //! times the squared edge length. 0 keeps every pinned vertex.
+  double slide_tolerance = 0.0;
   //! The surface every placement is projected onto (§4.3); nullptr means the mesh as decimation starts.
   //! Must outlive the call.
   const TriangleSoup* surface = nullptr;

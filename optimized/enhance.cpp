@@ -12,9 +12,14 @@
 #include "core/numeric/face_geometry.hpp"
 #include "core/numeric/nearest_vertex.hpp"
 #include "core/validate.hpp"
+#include "optimized/parallel_for.hpp"
 
 namespace mesh567::optimized {
 namespace {
+
+// The fewest vertices worth a thread of their own: a proposal costs about half a microsecond and a first
+// correspondence a few, starting a thread a few tens.
+constexpr std::size_t kMinVerticesPerThread = 256;
 
 // §5.3 in compressed rows: each input vertex's triangles (canonical corners, ascending sorted triples)
 // and neighbours (ascending).
@@ -143,38 +148,43 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const TriangleSoup& input_surface, con
       points.push_back(input[j]);
     }
     const numeric::NearestVertexGrid grid(std::move(points));
-    for (Index v = 0; v < slots; ++v) {
-      if (mesh.vertex_live(v) && !fixed[v]) correspondence[v] = referenced[grid.nearest(mesh.position(v))];
-    }
+    parallel_for(slots, options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
+      for (auto v = static_cast<Index>(begin); v < end; ++v) {
+        if (mesh.vertex_live(v) && !fixed[v]) correspondence[v] = referenced[grid.nearest(mesh.position(v))];
+      }
+    });
   }
 
-  // Proposals come from the positions at the start of the iteration (Jacobi); only the acceptance pass,
-  // in ascending index, sees earlier acceptances.
+  // Proposals come from the positions at the start of the iteration (Jacobi), so that each is a
+  // function of `start` and `correspondence` alone and they are computed in parallel; only the
+  // acceptance pass, sequential in ascending index, sees earlier acceptances.
   std::vector<Vec3> start;
   std::vector<Vec3> accepted;
   std::vector<Vec3> proposed(slots);
   std::vector<VertexIndex> proposed_correspondence(slots, 0);
-  std::vector<Index> ring;
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     start = mesh.positions();
-    for (Index v = 0; v < slots; ++v) {
-      if (!mesh.vertex_live(v) || fixed[v]) continue;
-      ring.clear();
-      const Index first = mesh.out(v);
-      Index h = first;
-      do {
-        ring.push_back(mesh.tip(h));
-        h = mesh.rotate(h);
-      } while (h != first);
-      std::sort(ring.begin(), ring.end());
-      Vec3 sum{};
-      for (const Index w : ring) sum = sum + start[w];
-      const Vec3 centroid = sum / static_cast<double>(ring.size());
-      const Vec3& p = start[v];
-      const Vec3 relaxed = p + options.speed * (centroid - p);
-      proposed[v] = stars.project(relaxed, correspondence[v], input);
-      proposed_correspondence[v] = stars.nearest_in_star(correspondence[v], proposed[v], input);
-    }
+    parallel_for(slots, options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
+      std::vector<Index> ring;
+      for (auto v = static_cast<Index>(begin); v < end; ++v) {
+        if (!mesh.vertex_live(v) || fixed[v]) continue;
+        ring.clear();
+        const Index first = mesh.out(v);
+        Index h = first;
+        do {
+          ring.push_back(mesh.tip(h));
+          h = mesh.rotate(h);
+        } while (h != first);
+        std::sort(ring.begin(), ring.end());
+        Vec3 sum{};
+        for (const Index w : ring) sum = sum + start[w];
+        const Vec3 centroid = sum / static_cast<double>(ring.size());
+        const Vec3& p = start[v];
+        const Vec3 relaxed = p + options.speed * (centroid - p);
+        proposed[v] = stars.project(relaxed, correspondence[v], input);
+        proposed_correspondence[v] = stars.nearest_in_star(correspondence[v], proposed[v], input);
+      }
+    });
 
     accepted = start;
     for (Index v = 0; v < slots; ++v) {

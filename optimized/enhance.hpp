@@ -1,5 +1,5 @@
 #pragma once
-//! Phase 5 (ALGORITHM-decimation-enhancement.md §5) on the flat-array mesh: Laplacian relaxation with
+//! Phase 5 (ALGORITHM.md §5) on the flat-array mesh: Laplacian relaxation with
 //! back-projection onto the input surface, feature vertices fixed. Same positions as
 //! reference::enhance, bit for bit; connectivity never changes.
 
@@ -16,6 +16,10 @@ struct EnhanceOptions {
   double speed = 0.1;   //!< fraction of the way to the neighbours' centroid
   int iterations = 10;  //!< relax-then-project iterations
   double rigidity = 0.15;  //!< feature threshold on the dot product of two incident unit face normals
+  //! Threads for the first correspondences (§5.4) and each iteration's proposals (§5.5), which are split
+  //! into contiguous vertex ranges; 0 means std::thread::hardware_concurrency(). The acceptance pass
+  //! stays sequential, so the result does not depend on the thread count.
+  unsigned threads = 0;
 };
 
 struct EnhanceResult {

@@ -56,7 +56,9 @@ RemeshResult remesh(const TriangleSoup& input, const RemeshOptions& options) {
   remove_low_valence(mesh);
   if (timer.finish(Stage::low_valence, options)) return done();
 
-  result.subdivided = subdivide_1_to_9(mesh).ran;
+  SubdivideOptions subdivision;
+  subdivision.threads = options.threads;
+  result.subdivided = subdivide_1_to_9(mesh, subdivision).ran;
   if (timer.finish(Stage::subdivide, options)) return done();
 
   HighValenceOptions high;
@@ -70,6 +72,7 @@ RemeshResult remesh(const TriangleSoup& input, const RemeshOptions& options) {
     decimation.flip_flatness = options.flip_flatness;
     decimation.pinned = feature_vertices(input, options.rigidity);
     decimation.surface = &input;
+    decimation.slide_tolerance = options.feature_slide;
     decimation.check_invariants = options.check_invariants;
     result.stop_reason = decimate(mesh, decimation).stop_reason;
     if (timer.finish(Stage::decimate, options)) return done();
@@ -83,6 +86,7 @@ RemeshResult remesh(const TriangleSoup& input, const RemeshOptions& options) {
     enhancement.speed = options.smooth_speed;
     enhancement.iterations = options.iterations;
     enhancement.rigidity = options.rigidity;
+    enhancement.threads = options.threads;
     enhance(mesh, input, enhancement);
     timer.finish(Stage::enhance, options);
   }

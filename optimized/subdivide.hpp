@@ -12,6 +12,9 @@ namespace mesh567::optimized {
 struct SubdivideOptions {
   //! Subdivide even when no vertex has valence above 7.
   bool force = false;
+  //! Threads for building the refined arrays, split into contiguous vertex, edge and face ranges; 0 means
+  //! std::thread::hardware_concurrency(). The mesh built does not depend on it, down to the arrays.
+  unsigned threads = 0;
 };
 
 struct SubdivideResult {

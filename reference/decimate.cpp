@@ -49,6 +49,8 @@ std::array<VertexIndex, 3> sorted_triple(const std::array<VH, 3>& c) {
 struct Placement {
   Vec3 position{};
   VertexIndex correspondence = 0;
+  //! The larger endpoint survives the collapse: it is pinned and the placement is its position.
+  bool keeps_b = false;
 };
 
 struct Evaluation {
@@ -153,8 +155,11 @@ class Decimator {
   //! The merged vertex's position and correspondence for collapsing (a, b), a < b, with quadric
   //! q = Q_a + Q_b: the quadric's target projected onto the surface (ALGORITHM.md 4.3).
   Placement placement(VH a, VH b, const Quadric& q) const {
-    if (pinned(a)) return {position(a), correspondence_[at(a.idx())]};
-    if (pinned(b)) return {position(b), correspondence_[at(b.idx())]};
+    const Placement at_a{position(a), correspondence_[at(a.idx())], false};
+    const Placement at_b{position(b), correspondence_[at(b.idx())], true};
+    if (pinned(a) && pinned(b)) return numeric::evaluate(q, at_b.position) < numeric::evaluate(q, at_a.position) ? at_b : at_a;
+    if (pinned(a)) return at_a;
+    if (pinned(b)) return at_b;
     const numeric::SurfaceStars::Landing landing =
         surface_.land(unprojected_target(a, b, q), correspondence_[at(a.idx())], correspondence_[at(b.idx())]);
     return {landing.point, landing.correspondence};
@@ -207,6 +212,13 @@ class Decimator {
     return true;
   }
 
+  //! The crease slide test for an edge between two pinned vertices (ALGORITHM.md 4.3 rule 3).
+  bool slides(VH a, VH b, const Quadric& q) const {
+    if (!(options_.slide_tolerance > 0.0)) return false;
+    const double error = std::min(numeric::evaluate(q, position(a)), numeric::evaluate(q, position(b)));
+    return error <= options_.slide_tolerance * squared_norm(position(b) - position(a));
+  }
+
   Evaluation evaluate(EH e) const {
     Evaluation result;
     const auto [a, b] = endpoints(e);
@@ -216,20 +228,20 @@ class Decimator {
     const std::size_t merged = mesh_.valence(a) + mesh_.valence(b) - 4;
     if (merged < 5 || merged > 7) return result;
     if (mesh_.valence(u1) < 6 || mesh_.valence(u2) < 6) return result;
-    if (pinned(a) && pinned(b)) return result;
     // Link condition: u1 and u2 must be the only common neighbours, or the collapse pinches the surface.
     const std::vector<VH> na = neighbours(a);
     std::size_t common = 0;
     for (const VH w : mesh_.vv_range(b)) common += static_cast<std::size_t>(std::count(na.begin(), na.end(), w));
     if (common != 2) return result;
     const Quadric q = quadrics_[at(a.idx())] + quadrics_[at(b.idx())];
+    if (pinned(a) && pinned(b) && !slides(a, b, q)) return result;
     result.placement = placement(a, b, q);
     if (!geometry_ok(a, b, result.placement.position)) {
       // Where the projected target turns a face over (typically across a crease), an endpoint often
       // does not: it is on the surface already.
       if (pinned(a) || pinned(b)) return result;
-      const Placement at_a{position(a), correspondence_[at(a.idx())]};
-      const Placement at_b{position(b), correspondence_[at(b.idx())]};
+      const Placement at_a{position(a), correspondence_[at(a.idx())], false};
+      const Placement at_b{position(b), correspondence_[at(b.idx())], false};
       if (geometry_ok(a, b, at_a.position)) {
         result.placement = at_a;
       } else if (geometry_ok(a, b, at_b.position)) {
@@ -287,7 +299,7 @@ class Decimator {
     const VH u1 = opposite(h);
     const VH u2 = opposite(mesh_.opposite_halfedge_handle(h));
     const Evaluation evaluation = evaluate(mesh_.edge_handle(h));
-    const VH survivor = pinned(b) ? b : a;
+    const VH survivor = evaluation.placement.keeps_b ? b : a;
     const VH removed = survivor == a ? b : a;
     for (const EH e : mesh_.ve_range(a)) dequeue(e);
     for (const EH e : mesh_.ve_range(b)) dequeue(e);
@@ -404,8 +416,10 @@ class Decimator {
 }  // namespace
 
 DecimateResult decimate(Mesh& mesh, const DecimateOptions& options) {
-  if (!std::isfinite(options.flip_flatness) || !std::isfinite(options.length_weight) || options.length_weight < 0.0) {
-    throw std::invalid_argument("decimate: flip_flatness must be finite and length_weight finite and >= 0");
+  if (!std::isfinite(options.flip_flatness) || !std::isfinite(options.length_weight) || options.length_weight < 0.0 ||
+      !std::isfinite(options.slide_tolerance) || options.slide_tolerance < 0.0) {
+    throw std::invalid_argument(
+        "decimate: flip_flatness must be finite, length_weight and slide_tolerance finite and >= 0");
   }
   for (const VH v : mesh.vertices()) {
     const std::size_t valence = mesh.valence(v);

@@ -21,9 +21,13 @@ struct DecimateOptions {
   //! quadric error is a squared distance too, so the order of collapses does not depend on scale.
   double length_weight = 0.1;
   //! Vertex i is pinned when i < pinned.size() and pinned[i]: it never moves, it survives every collapse
-  //! it takes part in, and an edge between two pinned vertices never collapses. The pipeline pins the
-  //! input's feature vertices (enhance.hpp) so that geometry enhancement finds them where they were.
+  //! with an unpinned vertex, and an edge between two pinned vertices collapses only by a crease slide.
+  //! The pipeline pins the input's feature vertices (enhance.hpp) so that geometry enhancement finds them
+  //! where they were.
   std::vector<bool> pinned;
+  //! Two pinned vertices may merge when the merged quadric at one of them is at most this times the
+  //! squared edge length (a slide along a crease; the survivor stays put). 0 keeps every pinned vertex.
+  double slide_tolerance = 0.0;
   //! The surface every collapse's placement is projected onto, so that vertices stay on it (the pipeline
   //! passes its input); nullptr means the mesh itself as decimation starts. Must outlive the call.
   const TriangleSoup* surface = nullptr;
@@ -50,9 +54,10 @@ struct DecimateResult {
 
 //! Decimates a closed 5-6-7 mesh in place, keeping it closed, manifold and 5-6-7 after every collapse
 //! and flip. Vertices are deleted (status flag) but never garbage-collected; a collapse keeps the
-//! smaller-index endpoint (the pinned one if either is pinned) and deletes the other.
+//! smaller-index endpoint (the pinned one if one is pinned, the one the placement is at after a crease
+//! slide) and deletes the other.
 //! Throws std::invalid_argument when the mesh has a boundary or a live vertex of valence outside 5..7, or
-//! when flip_flatness is not finite or length_weight is negative or not finite.
+//! when flip_flatness is not finite, length_weight or slide_tolerance is negative or not finite.
 //! Cost: O(E log E) to build the queue, O(log E) per collapse (a bounded number of edges re-evaluated,
 //! valences being at most 7), O(E log E) per flip pass (the sort; O(1) work per edge).
 DecimateResult decimate(Mesh& mesh, const DecimateOptions& options = {});

@@ -80,6 +80,7 @@ RemeshResult remesh(const TriangleSoup& input, const RemeshOptions& options) {
     decimation.flip_flatness = options.flip_flatness;
     decimation.pinned = feature_vertices(input, options.rigidity);
     decimation.surface = &input;
+    decimation.slide_tolerance = options.feature_slide;
     decimation.check_invariants = options.check_invariants;
     result.stop_reason = decimate(mesh, decimation).stop_reason;
     if (timer.finish(Stage::decimate, options)) return done();

@@ -219,6 +219,27 @@ TEST_F(CliTest, BothImplementationsWriteTheSameBytes) {
   EXPECT_EQ(run("remesh -q --impl fastest " + kSample + " -o " + (dir_ / "x.ply").string()).exit_code, 2);
 }
 
+TEST_F(CliTest, ThreadCountNeverChangesTheOutputBytes) {
+  // The sample's output has 315 vertices, so two threads really split enhancement's loops.
+  const fs::path one = dir_ / "one.ply";
+  const fs::path two = dir_ / "two.ply";
+  const fs::path reference = dir_ / "reference.ply";
+  ASSERT_EQ(run("remesh -q --threads 1 " + kSample + " -o " + one.string()).exit_code, 0);
+  ASSERT_EQ(run("remesh -q --threads 2 " + kSample + " -o " + two.string()).exit_code, 0);
+  ASSERT_EQ(run("remesh -q --impl reference --threads 2 " + kSample + " -o " + reference.string()).exit_code, 0);
+  EXPECT_FALSE(slurp(one).empty());
+  EXPECT_EQ(slurp(one), slurp(two));
+  EXPECT_EQ(slurp(one), slurp(reference));
+  for (const std::string bad : {"-1", "abc", "2.5", "''"}) {
+    const CommandResult r = run("remesh -q --threads " + bad + " " + kSample + " -o " + (dir_ / "x.ply").string());
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find("--threads: expected a whole number of threads, 0 or more (0: all cores)"),
+              std::string::npos)
+        << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "x.ply"));
+}
+
 TEST_F(CliTest, OutputNeverOverwritesTheInputWithoutForce) {
   const fs::path input = dir_ / "in.off";
   fs::copy_file(kSample, input);

@@ -1,6 +1,7 @@
 // Decimation and enhancement of the optimized pipeline against the reference: on 5-6-7 meshes made by
 // converting generated closed meshes of genus 0-10, stress meshes and several components, with random
-// targets, random pinned vertices and random flatness, the optimized decimation makes the same
+// targets, random pinned vertices, crease slides on or off and random flatness, the optimized decimation
+// makes the same
 // collapses and flips (same output soup bit for bit, same counts, same stop reason); its own checking
 // mode (every cached cost against a fresh evaluation after every operation) passes; the result stays
 // a valid 5-6-7 mesh of the same Euler characteristic; enhancement then moves every vertex to the
@@ -35,6 +36,7 @@ struct Setup {
   TriangleSoup mesh;      // its conversion, the decimation input
   std::size_t target = 0;
   double flatness = 0.9;
+  double slide = 0.0;
   std::vector<bool> pinned;
 };
 
@@ -44,6 +46,7 @@ Setup generate(const rc::Gen<TriangleSoup>& inputs, bool pin_features) {
   s.mesh = converted(s.input);
   s.target = *rc::gen::inRange<std::size_t>(0, s.mesh.triangles.size() + 1);
   s.flatness = *rc::gen::element(0.9, 0.5, 0.99, -1.0);
+  s.slide = *rc::gen::element(0.0, 0.3, 3.0);
   if (pin_features) {
     s.pinned = feature_vertices(s.input, 0.15);
   } else {
@@ -61,6 +64,7 @@ std::string compare_decimation(const Setup& s, bool check_invariants, TriangleSo
   ro.target_faces = s.target;
   ro.flip_flatness = s.flatness;
   ro.pinned = s.pinned;
+  ro.slide_tolerance = s.slide;
   const reference::DecimateResult rr = reference::decimate(ref, ro);
 
   HalfEdgeMesh opt = HalfEdgeMesh::from_soup(s.mesh);
@@ -68,6 +72,7 @@ std::string compare_decimation(const Setup& s, bool check_invariants, TriangleSo
   oo.target_faces = s.target;
   oo.flip_flatness = s.flatness;
   oo.pinned = s.pinned;
+  oo.slide_tolerance = s.slide;
   oo.check_invariants = check_invariants;
   const DecimateResult orr = decimate(opt, oo);
 
@@ -84,8 +89,11 @@ std::string compare_decimation(const Setup& s, bool check_invariants, TriangleSo
   if (verify::euler_characteristic(out) != verify::euler_characteristic(s.mesh)) return "Euler characteristic changed";
   if (orr.stop_reason == kTargetReached && orr.faces_after > s.target) return "target not reached";
   for (Index v = 0; v < opt.vertex_slots(); ++v) {
-    if (v < s.pinned.size() && s.pinned[v] && (!opt.vertex_live(v) || opt.position(v) != s.mesh.positions[v])) {
-      return "pinned vertex " + std::to_string(v) + " moved or deleted";
+    if (v < s.pinned.size() && s.pinned[v] && opt.vertex_live(v) && opt.position(v) != s.mesh.positions[v]) {
+      return "pinned vertex " + std::to_string(v) + " moved";
+    }
+    if (v < s.pinned.size() && s.pinned[v] && !opt.vertex_live(v) && s.slide == 0.0) {
+      return "pinned vertex " + std::to_string(v) + " deleted without crease slides";
     }
   }
   if (output != nullptr) *output = out;
@@ -144,12 +152,14 @@ RC_GTEST_PROP(OptimizedEnhancement, MatchesReference, ()) {
   ro.target_faces = s.target;
   ro.flip_flatness = s.flatness;
   ro.pinned = s.pinned;
+  ro.slide_tolerance = s.slide;
   reference::decimate(ref, ro);
   HalfEdgeMesh opt = HalfEdgeMesh::from_soup(s.mesh);
   DecimateOptions oo;
   oo.target_faces = s.target;
   oo.flip_flatness = s.flatness;
   oo.pinned = s.pinned;
+  oo.slide_tolerance = s.slide;
   decimate(opt, oo);
 
   reference::EnhanceOptions re;

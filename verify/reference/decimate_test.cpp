@@ -162,6 +162,38 @@ RC_GTEST_PROP(Decimate, PinnedVerticesSurviveUnmoved, ()) {
   }
 }
 
+// Crease slides (ALGORITHM.md 4.3 rule 3) may delete pinned vertices, but only into pinned neighbours that
+// stay where they are: with every vertex pinned, the live ones are exactly at their input positions and
+// every collapse was a slide.
+RC_GTEST_PROP(Decimate, CreaseSlidesMergePinnedVerticesWithoutMovingThem, ()) {
+  const TriangleSoup input = *mesh_567();
+  DecimateOptions options;
+  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
+  const bool all_pinned = *rc::gen::arbitrary<bool>();
+  options.pinned.resize(input.positions.size());
+  for (std::size_t i = 0; i < options.pinned.size(); ++i) options.pinned[i] = all_pinned || rng() % 2 == 0;
+  options.slide_tolerance = *rc::gen::element(0.3, 3.0, 1e9);
+  options.flip_flatness = *rc::gen::element(0.9, -1.0);
+  options.check_invariants = true;
+  Mesh mesh = to_openmesh(input);
+  const DecimateResult result = decimate(mesh, options);
+  std::size_t deleted_pinned = 0;
+  for (std::size_t i = 0; i < options.pinned.size(); ++i) {
+    if (!options.pinned[i]) continue;
+    const Mesh::VertexHandle v(static_cast<int>(i));
+    if (mesh.status(v).deleted()) {
+      ++deleted_pinned;
+      continue;
+    }
+    RC_ASSERT(to_vec3(mesh.point(v)) == input.positions[i]);
+  }
+  if (all_pinned) RC_ASSERT(deleted_pinned == result.collapses);
+  RC_CLASSIFY(deleted_pinned > 0, "slid");
+  const TriangleSoup output = to_soup(mesh);
+  RC_ASSERT(validate(output).valid);
+  RC_ASSERT(valence_count_outside_567(output) == 0U);
+}
+
 TEST(Decimate, IcosahedronAdmitsNoCollapseAndNoFlip) {
   // Every vertex has valence 5: a collapse would drop the opposite vertices to 4, a flip its endpoints.
   DecimateOptions options;
