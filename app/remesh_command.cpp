@@ -77,7 +77,7 @@ void run_remesh(RemeshArguments args) {
   ReadReport report = read_mesh(args.input, read_options);
   const std::size_t dropped = drop_unreferenced_vertices(report.soup);
   if (dropped > 0) std::cerr << "note: " << args.input << ": " << dropped << " unreferenced vertices dropped\n";
-  const ValidationReport validation = validate(report.soup);
+  const ValidationReport validation = validate_input(report.soup);
   if (!validation.valid) {
     throw InputError({args.input, std::nullopt, std::nullopt}, validation.problems.front());
   }

@@ -22,7 +22,12 @@ void run_stats(const StatsArguments& args) {
   read_options.max_faces = args.max_faces;
   ReadReport report = read_mesh(args.input, read_options);
   const std::size_t dropped = drop_unreferenced_vertices(report.soup);
-  const MeshStats stats = compute_stats(report.soup);
+  MeshStats stats = compute_stats(report.soup);
+  // A file's statistics say whether remesh would take it: also faces too thin to refine (validate_input).
+  if (ValidationReport input_check = validate_input(report.soup); stats.valid && !input_check.valid) {
+    stats.valid = false;
+    stats.problems = std::move(input_check.problems);
+  }
   if (args.json) {
     std::cout << to_json(stats).dump(2) << '\n';
   } else {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <optional>
 #include <sstream>
@@ -122,7 +124,9 @@ std::uint32_t corner_of(const TriangleSoup& soup, std::uint32_t face, VertexInde
 
 }  // namespace
 
-ValidationReport validate(const TriangleSoup& soup) {
+namespace {
+
+ValidationReport check(const TriangleSoup& soup, bool reject_slivers) {
   ValidationReport report;
   if (soup.triangles.empty()) {
     report.problems.push_back("empty mesh: no faces");
@@ -139,9 +143,23 @@ ValidationReport validate(const TriangleSoup& soup) {
     }
   }
 
+  // Rounding error in a position is about 1e-16 of the largest coordinate, so a face thinner than 1e-10 of
+  // that cannot be subdivided or refined without pieces of exactly zero area: the pipeline could not keep
+  // its promise of a valid output. Faces that thin are errors of the input, not shapes.
+  double scale = 0.0;
+  Vec3 lo = soup.positions.empty() ? Vec3{} : soup.positions.front();
+  Vec3 hi = lo;
+  for (const Vec3& p : soup.positions) {
+    scale = std::max({scale, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  const double thinnest = 1e-10 * std::max(scale, norm(hi - lo));
+
   Finding out_of_range;
   Finding repeated;
   Finding zero_area;
+  Finding too_thin;
   std::vector<bool> referenced(vertex_count, false);
   for (std::size_t f = 0; f < soup.triangles.size(); ++f) {
     const Triangle& t = soup.triangles[f];
@@ -167,6 +185,18 @@ ValidationReport validate(const TriangleSoup& soup) {
     const Vec3 n = cross(soup.positions[t[1]] - a, soup.positions[t[2]] - a);
     if (n == Vec3{}) {
       zero_area.add([&] { return describe_face(soup, f) + " has zero area"; });
+      continue;
+    }
+    const double longest2 = std::max({squared_norm(soup.positions[t[1]] - a), squared_norm(soup.positions[t[2]] - soup.positions[t[1]]),
+                                      squared_norm(a - soup.positions[t[2]])});
+    if (reject_slivers && squared_norm(n) <= (thinnest * thinnest) * longest2) {
+      too_thin.add([&] {
+        const double height = norm(n) / std::sqrt(longest2);
+        char text[64];
+        std::snprintf(text, sizeof text, "%.3g", height);
+        return describe_face(soup, f) + " is degenerate: its height " + text +
+               " is below 1e-10 of the mesh's coordinate range";
+      });
     }
   }
 
@@ -235,7 +265,7 @@ ValidationReport validate(const TriangleSoup& soup) {
     }
   }
 
-  for (const Finding* finding : {&out_of_range, &non_finite, &repeated, &zero_area, &duplicate, &opposite, &boundary,
+  for (const Finding* finding : {&out_of_range, &non_finite, &repeated, &zero_area, &too_thin, &duplicate, &opposite, &boundary,
                                  &crowded, &same_direction, &bow_tie}) {
     finding->report(report.problems);
   }
@@ -249,6 +279,12 @@ ValidationReport validate(const TriangleSoup& soup) {
   report.valid = report.problems.empty();
   return report;
 }
+
+}  // namespace
+
+ValidationReport validate(const TriangleSoup& soup) { return check(soup, false); }
+
+ValidationReport validate_input(const TriangleSoup& soup) { return check(soup, true); }
 
 std::size_t drop_unreferenced_vertices(TriangleSoup& soup) {
   std::vector<bool> referenced(soup.positions.size(), false);

@@ -28,6 +28,13 @@ struct ValidationReport {
 //! O(V log V + F log F) time, O(V + F) memory.
 ValidationReport validate(const TriangleSoup& soup);
 
+//! What the pipelines accept: validate(), and also no face whose smallest height is at most 1e-10 of the
+//! mesh's coordinate range (the larger of its bounding-box diagonal and its largest absolute coordinate).
+//! Rounding would make pieces of such a face exactly flat, so no output could be valid; a face that thin
+//! is an error of the input (coincident vertices a rounding apart), not a shape. Outputs are checked with
+//! validate(): the refinements may make faces thinner than this without making them flat.
+ValidationReport validate_input(const TriangleSoup& soup);
+
 //! Drops vertices no face references (and their colours), renumbering the rest in their order; returns
 //! how many were dropped. Throws std::out_of_range (leaving the soup unchanged) when a face index is out of
 //! range. O(V + F).

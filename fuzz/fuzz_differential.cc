@@ -149,7 +149,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   mesh567::drop_unreferenced_vertices(input);
-  if (!mesh567::validate(input).valid) {
+  if (!mesh567::validate_input(input).valid) {
     return 0;
   }
   RemeshOptions options = choose(option_bytes, input.triangles.size());

@@ -2,7 +2,7 @@
 // theorem it promises. The input is OBJ text followed by kOptionBytes bytes that choose the options, so
 // that every run replays exactly. A mesh that does not read, is not valid or has more than kMaxFaces faces
 // is skipped; on one that is, a broken promise traps:
-//  - reference::remesh throws std::invalid_argument (validate() accepted its input);
+//  - reference::remesh throws std::invalid_argument (validate_input() accepted its input);
 //  - the output is not valid (validate), or its valences are not >= 5 after low-valence removal and in
 //    5..7 after high-valence removal and every later stage;
 //  - the number of components, their genera or the Euler characteristic changed;
@@ -174,7 +174,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   mesh567::drop_unreferenced_vertices(input);
-  if (!mesh567::validate(input).valid) {
+  if (!mesh567::validate_input(input).valid) {
     return 0;
   }
   const mesh567::MeshStats before = mesh567::compute_stats(input);

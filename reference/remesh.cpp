@@ -50,7 +50,7 @@ class StageTimer {
 }  // namespace
 
 RemeshResult remesh(const TriangleSoup& input, const RemeshOptions& options) {
-  const ValidationReport report = validate(input);
+  const ValidationReport report = validate_input(input);
   if (!report.valid) {
     throw std::invalid_argument("remesh needs a closed, oriented, manifold triangle mesh: " +
                                 (report.problems.empty() ? std::string("invalid mesh") : report.problems.front()));

@@ -176,6 +176,7 @@ const std::vector<Row> kRows = {
     {"off_duplicate_face.off", I, "", {"face 1 (0, 1, 3) and face 4 are the same face"}},
     {"off_two_faces_same_vertices.off", I, "", {"face 0 (0, 1, 2) and face 1 (0, 2, 1) lie on the same three vertices"}},
     {"off_zero_area_face.off", I, "", {"face 1 (0, 1, 3) has zero area"}},
+    {"off_sliver_face.off", I, "", {"face 1 (0, 1, 3) is degenerate: its height 1e-16 is below 1e-10"}},
     {"off_repeated_vertex_face.off", I, "", {"face 4 (0, 0, 1) repeats vertex 0"}},
     {"off_bow_tie_vertex.off", I, "", {"vertex 0 is non-manifold", "2 separate fans"}},
     {"off_three_faces_on_edge.off", I, "", {"edge (0, 1) is shared by 3 faces (0, 3, 6)"}},

@@ -230,6 +230,25 @@ TEST(Validate, CollinearCornersAreZeroArea) {
   EXPECT_EQ(validate(soup).problems, std::vector<std::string>{"face 1 (0, 1, 3) has zero area"});
 }
 
+TEST(Validate, InputFacesTooThinToSubdivideAreRejected) {
+  // Vertex 3 is 1e-16 above vertex 0: faces 1 and 3 are a hair's breadth from flat, so 1-to-9
+  // subdivision would round some of their pieces to exactly zero area. A mesh 1e9 times larger with the
+  // same shape is just as thin; one with a 1e-9 height is not.
+  for (const double size : {1.0, 1e9}) {
+    TriangleSoup soup;
+    soup.positions = {{0, 0, 0}, {size, 0, 0}, {0, size, 0}, {0, 0, 1e-16 * size}};
+    soup.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+    EXPECT_TRUE(validate(soup).valid);  // a mesh, but not one the pipelines can refine
+    const ValidationReport report = validate_input(soup);
+    ASSERT_FALSE(report.valid);
+    EXPECT_NE(report.problems.front().find("face 1 (0, 1, 3) is degenerate: its height"), std::string::npos)
+        << report.problems.front();
+    EXPECT_NE(report.problems.front().find("(and 1 more like it)"), std::string::npos) << report.problems.front();
+    soup.positions[3].z = 1e-9 * size;
+    EXPECT_TRUE(validate_input(soup).valid) << validate_input(soup).problems.front();
+  }
+}
+
 TEST(Validate, DropUnreferencedVerticesKeepsColoursAndOrder) {
   TriangleSoup soup;
   soup.positions = {{9, 9, 9}, {0, 0, 0}, {1, 0, 0}, {8, 8, 8}, {0, 1, 0}};
