@@ -169,7 +169,8 @@ void add_remesh_command(CLI::App& app) {
   command->add_option("--iterations", args->options.iterations, "Enhancement iterations")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  // A whole number of threads (decimal digits only, so "-1" is not read as 2^32 - 1, nor "010" as 8).
+  // A whole number of threads, decimal digits only (CLI11 alone reads "010" as 8 and "-4294967295" as 1),
+  // passed on normalised so that CLI11's own conversion reads the same number.
   const CLI::Validator thread_count(
       [](std::string& value) -> std::string {
         unsigned threads = 0;
