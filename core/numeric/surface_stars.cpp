@@ -87,6 +87,11 @@ SurfaceStars::Nearest SurfaceStars::nearest_in_star(VertexIndex j, const Vec3& p
 }
 
 SurfaceStars::Landing SurfaceStars::land(const Vec3& q, VertexIndex ca, VertexIndex cb) const {
+  // Neighbours often share their nearest input vertex; then the second star is the first, which wins ties.
+  if (ca == cb) {
+    const Vec3 p = project(q, ca).point;
+    return {p, nearest_in_star(ca, p).vertex};
+  }
   const Projection from_a = project(q, ca);
   const Projection from_b = project(q, cb);
   const Vec3 p = from_b.distance2 < from_a.distance2 ? from_b.point : from_a.point;
