@@ -178,7 +178,7 @@ def main():
                      f"`cmake --preset release && cmake --build build/release -j2`")
     os.makedirs(RESULTS, exist_ok=True)
     quick_filter = ["--benchmark_filter=-.*/1000000($|/)"] if args.quick else []
-    conversion = run_benchmark(args.build, "conversion_bench", "conversion", ["--benchmark_filter=Sphere"])
+    conversion = run_benchmark(args.build, "conversion_bench", "conversion", quick_filter)
     decimation = run_benchmark(args.build, "decimation_bench", "decimation", quick_filter)
     pipeline = run_benchmark(args.build, "pipeline_bench", "pipeline",
                              ["--benchmark_filter=Sphere/faces:(5000|1000000)"] if not args.quick
