@@ -8,7 +8,7 @@
 // removal, subdivision, high-valence removal, decimation and not at all, and each run traps unless (the
 // reference runs on one thread, so this also checks that the optimized side's thread count, chosen by
 // the input, changes nothing):
-//  - neither side throws std::invalid_argument (validate() accepted the input);
+//  - neither side throws std::invalid_argument (validate_input() accepted the input);
 //  - both return, or both throw an exception of the same dynamic type;
 //  - both outputs have the same positions bit for bit in the same order (so -0.0 and 0.0 differ), the same
 //    triangles in the same order (both list faces sorted), the same colours, stop reason, subdivided flag,
@@ -24,15 +24,12 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
-#include <string_view>
 #include <typeindex>
 #include <typeinfo>
 #include <variant>
 
-#include "core/input_error.hpp"
-#include "core/io/read_mesh.hpp"
 #include "core/remesh_options.hpp"
-#include "core/validate.hpp"
+#include "fuzz/pipeline_case.hpp"
 #include "optimized/remesh.hpp"
 #include "reference/remesh.hpp"
 
@@ -43,15 +40,12 @@ using mesh567::RemeshResult;
 using mesh567::Stage;
 using mesh567::TriangleSoup;
 
-//! Enough for every pattern and several components; each input runs the pipeline ten times.
-constexpr std::size_t kMaxFaces = 2000;
-constexpr std::size_t kMaxInputBytes = 64 * 1024;
+using mesh567::fuzz::kOptionBytes;
 //! Test mode checks every invariant after every decimation step, O(E) each: only on small inputs, and
 //! only when the mesh decimation starts from is small too (conversion can multiply faces by 80: an input
 //! of 12 faces can reach decimation with 1,000 and spend seconds there under the sanitizers).
 constexpr std::size_t kMaxCheckedFaces = 300;
 constexpr std::size_t kMaxCheckedDecimationFaces = 600;
-constexpr std::size_t kOptionBytes = 7;
 
 void require(bool condition, const char* stage, const char* what) {
   if (!condition) {
@@ -133,25 +127,12 @@ void compare(const Outcome& ref, const Outcome& opt, const char* stage) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (size < kOptionBytes || size > kMaxInputBytes) {
+  const std::optional<mesh567::fuzz::PipelineCase> parsed = mesh567::fuzz::pipeline_case(data, size);
+  if (!parsed) {
     return 0;
   }
-  const std::string_view bytes(reinterpret_cast<const char*>(data), size - kOptionBytes);
-  std::array<std::uint8_t, kOptionBytes> option_bytes{};
-  std::copy(data + size - kOptionBytes, data + size, option_bytes.begin());
-
-  mesh567::ReadOptions read_options;
-  read_options.max_faces = kMaxFaces;
-  TriangleSoup input;
-  try {
-    input = mesh567::read_mesh_from_bytes(bytes, mesh567::MeshFormat::obj, "fuzz", read_options).soup;
-  } catch (const mesh567::InputError&) {
-    return 0;
-  }
-  mesh567::drop_unreferenced_vertices(input);
-  if (!mesh567::validate_input(input).valid) {
-    return 0;
-  }
+  const TriangleSoup& input = parsed->input;
+  const std::array<std::uint8_t, kOptionBytes>& option_bytes = parsed->option_bytes;
   RemeshOptions options = choose(option_bytes, input.triangles.size());
   const bool test_mode = options.check_invariants;
   std::size_t decimation_faces = std::numeric_limits<std::size_t>::max();

@@ -18,13 +18,11 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <string_view>
 #include <vector>
 
-#include "core/input_error.hpp"
-#include "core/io/read_mesh.hpp"
 #include "core/mesh_stats.hpp"
 #include "core/remesh_options.hpp"
+#include "fuzz/pipeline_case.hpp"
 #include "core/validate.hpp"
 #include "reference/remesh.hpp"
 
@@ -34,12 +32,9 @@ using mesh567::RemeshOptions;
 using mesh567::Stage;
 using mesh567::TriangleSoup;
 
-//! Enough for every pattern and several components; larger inputs only slow the search down.
-constexpr std::size_t kMaxFaces = 2000;
-constexpr std::size_t kMaxInputBytes = 64 * 1024;
+using mesh567::fuzz::kOptionBytes;
 //! Test mode checks every invariant after every mutation, O(E) each: only on small meshes.
 constexpr std::size_t kMaxCheckedFaces = 300;
-constexpr std::size_t kOptionBytes = 7;
 
 void require(bool condition) {
   if (!condition) {
@@ -158,25 +153,12 @@ void check(const TriangleSoup& input, const mesh567::MeshStats& before, const Re
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (size < kOptionBytes || size > kMaxInputBytes) {
+  const std::optional<mesh567::fuzz::PipelineCase> parsed = mesh567::fuzz::pipeline_case(data, size);
+  if (!parsed) {
     return 0;
   }
-  const std::string_view bytes(reinterpret_cast<const char*>(data), size - kOptionBytes);
-  std::array<std::uint8_t, kOptionBytes> option_bytes{};
-  std::copy(data + size - kOptionBytes, data + size, option_bytes.begin());
-
-  mesh567::ReadOptions read_options;
-  read_options.max_faces = kMaxFaces;
-  TriangleSoup input;
-  try {
-    input = mesh567::read_mesh_from_bytes(bytes, mesh567::MeshFormat::obj, "fuzz", read_options).soup;
-  } catch (const mesh567::InputError&) {
-    return 0;
-  }
-  mesh567::drop_unreferenced_vertices(input);
-  if (!mesh567::validate_input(input).valid) {
-    return 0;
-  }
+  const TriangleSoup& input = parsed->input;
+  const std::array<std::uint8_t, kOptionBytes>& option_bytes = parsed->option_bytes;
   const mesh567::MeshStats before = mesh567::compute_stats(input);
   const Choice choice = choose(option_bytes, input.triangles.size());
 
