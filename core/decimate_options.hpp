@@ -1,0 +1,55 @@
+#pragma once
+//! Decimation's options and report (ALGORITHM.md §4.1, §4.7), one definition for the reference and the
+//! optimized implementations, which take and return exactly the same thing.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/triangle_soup.hpp"
+
+namespace mesh567 {
+
+struct DecimateOptions {
+  //! Stop once the mesh has at most this many faces; the pipeline passes its input's face count.
+  //! 0 decimates as far as the rules allow.
+  std::size_t target_faces = 0;
+  //! A flip needs the unit normals of the faces around it to have dot products >= this with both of the
+  //! flipped edge's faces (the paper's 0.9).
+  double flip_flatness = 0.9;
+  //! Weight of the squared edge length added to the quadric error; dimensionless because the unit-normal
+  //! quadric error is a squared distance too, so the order of collapses does not depend on scale.
+  double length_weight = 0.1;
+  //! Vertex i is pinned when i < pinned.size() and pinned[i]: it never moves, it survives every collapse
+  //! with an unpinned vertex, and an edge between two pinned vertices collapses only by a crease slide.
+  //! The pipeline pins the input's feature vertices (reference/enhance.hpp) so that geometry enhancement finds them
+  //! where they were.
+  std::vector<bool> pinned;
+  //! Two pinned vertices may merge when the merged quadric at one of them is at most this times the
+  //! squared edge length (a slide along a crease; the survivor stays put). 0 keeps every pinned vertex.
+  double slide_tolerance = 0.0;
+  //! The surface every collapse's placement is projected onto, so that vertices stay on it (the pipeline
+  //! passes its input); nullptr means the mesh itself as decimation starts. Must outlive the call.
+  const TriangleSoup* surface = nullptr;
+  //! Test mode: after every collapse and flip, check the mesh (validate), every valence in 5..7 and
+  //! every cached edge cost and admissibility against a fresh evaluation; throw std::logic_error on a
+  //! violation. O(E) per operation.
+  bool check_invariants = false;
+};
+
+//! Why decimation stopped.
+inline constexpr const char* kTargetReached = "target_reached";
+inline constexpr const char* kNoFlipPossible = "no_flip_possible";
+
+struct DecimateResult {
+  std::size_t collapses = 0;
+  std::size_t flips = 0;
+  std::size_t flip_passes = 0;
+  std::size_t faces_before = 0;
+  std::size_t faces_after = 0;
+  //! kTargetReached: faces_after <= target_faces. kNoFlipPossible: no collapse is allowed and the last
+  //! flip pass flipped nothing.
+  std::string stop_reason;
+};
+
+}  // namespace mesh567
