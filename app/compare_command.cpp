@@ -1,6 +1,7 @@
 #include <cstdint>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -8,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "app/whole_number.hpp"
 #include "core/io/read_mesh.hpp"
 #include "core/metrics/surface_distance.hpp"
 #include "core/metrics/triangle_bvh.hpp"
@@ -90,8 +92,10 @@ void add_compare_command(CLI::App& app) {
   command->add_flag("--json", args->json, R"(Print {"hausdorff": {...}, "quality": {...}} as JSON)");
   command->add_flag("--weld", args->weld, "Merge exactly coincident vertices of indexed formats first");
   command->add_option("--samples", args->samples, "Face samples spread over each surface, by area")
+      ->transform(whole_number("samples", "", 0, std::numeric_limits<std::uint64_t>::max()))
       ->capture_default_str();
   command->add_option("--threads", args->threads, "Threads for the distance queries (0: all cores)")
+      ->transform(whole_number("threads", " (0: all cores)"))
       ->capture_default_str();
   command->callback([args] { run_compare(*args); });
 }

@@ -1,8 +1,9 @@
-#include <charconv>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "app/whole_number.hpp"
 #include "core/input_error.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/read_mesh.hpp"
@@ -141,7 +143,7 @@ void add_remesh_command(CLI::App& app) {
       ->check(CLI::IsMember({"reference", "optimized"}))
       ->capture_default_str();
   command->add_option("--target-faces", args->target_faces, "Decimation target (default: the input's face count)")
-      ->check(CLI::PositiveNumber);
+      ->transform(whole_number("faces", "", 1, std::numeric_limits<std::uint64_t>::max()));
   command->add_flag("--no-decimate", args->no_decimate, "Skip decimation (faster, 9x the faces)");
   command->add_flag("--no-enhance", args->no_enhance, "Skip geometry enhancement");
   const std::map<std::string, Stage> stages{{"low", Stage::low_valence},
@@ -167,29 +169,15 @@ void add_remesh_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   command->add_option("--iterations", args->options.iterations, "Enhancement iterations")
-      ->check(CLI::NonNegativeNumber)
+      ->transform(whole_number("iterations", "", 0, std::numeric_limits<int>::max()))
       ->capture_default_str();
-  // A whole number of threads, decimal digits only (CLI11 alone reads "010" as 8 and "-4294967295" as 1),
-  // passed on normalised so that CLI11's own conversion reads the same number.
-  const CLI::Validator thread_count(
-      [](std::string& value) -> std::string {
-        unsigned threads = 0;
-        const char* end = value.data() + value.size();
-        const auto [stop, error] = std::from_chars(value.data(), end, threads);
-        if (value.empty() || error != std::errc{} || stop != end) {
-          return "expected a whole number of threads, 0 or more (0: all cores), got '" + value + "'";
-        }
-        value = std::to_string(threads);
-        return {};
-      },
-      "NONNEGATIVE");
   command->add_option("--threads", args->options.threads,
                       "Threads for the parallel steps of --impl optimized (0: all cores); the output is the same")
-      ->transform(thread_count)
+      ->transform(whole_number("threads", " (0: all cores)"))
       ->capture_default_str();
   command->add_flag("--weld", args->weld, "Merge exactly coincident vertices of indexed formats first");
   command->add_option("--max-faces", args->max_faces, "Reject inputs declaring more faces than this")
-      ->check(CLI::PositiveNumber)
+      ->transform(whole_number("faces", "", 1, std::numeric_limits<std::uint64_t>::max()))
       ->capture_default_str();
   command->add_flag("--force", args->force, "Allow the output to overwrite the input");
   command->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");

@@ -1,7 +1,10 @@
+#include <cstdint>
 #include <iostream>
+#include <limits>
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/whole_number.hpp"
 #include "core/io/read_mesh.hpp"
 #include "core/mesh_stats.hpp"
 #include "core/validate.hpp"
@@ -55,7 +58,7 @@ void add_stats_command(CLI::App& app) {
   command->add_flag("--json", args->json, "Print the statistics as JSON");
   command->add_flag("--weld", args->weld, "Merge exactly coincident vertices of indexed formats first");
   command->add_option("--max-faces", args->max_faces, "Reject inputs declaring more faces than this")
-      ->check(CLI::PositiveNumber)
+      ->transform(whole_number("faces", "", 1, std::numeric_limits<std::uint64_t>::max()))
       ->capture_default_str();
   command->callback([args] { run_stats(*args); });
 }

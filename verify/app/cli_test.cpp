@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -240,6 +241,36 @@ TEST_F(CliTest, ThreadCountNeverChangesTheOutputBytes) {
   EXPECT_FALSE(fs::exists(dir_ / "x.ply"));
 }
 
+TEST_F(CliTest, EveryCountOptionNamesWhatItExpected) {
+  const std::string out = (dir_ / "x.ply").string();
+  struct Case {
+    std::string arguments;
+    std::string message;
+  };
+  const std::vector<Case> cases{
+      {"remesh -q --iterations -1 " + kSample + " -o " + out,
+       "--iterations: expected a whole number of iterations, 0 or more, got '-1'"},
+      {"remesh -q --iterations 99999999999 " + kSample + " -o " + out,
+       "--iterations: expected a whole number of iterations, 0 or more and at most 2147483647, got '99999999999'"},
+      {"remesh -q --target-faces 0 " + kSample + " -o " + out,
+       "--target-faces: expected a whole number of faces, 1 or more, got '0'"},
+      {"remesh -q --target-faces 1.5 " + kSample + " -o " + out,
+       "--target-faces: expected a whole number of faces, 1 or more, got '1.5'"},
+      {"remesh -q --max-faces -3 " + kSample + " -o " + out,
+       "--max-faces: expected a whole number of faces, 1 or more, got '-3'"},
+      {"stats --max-faces x " + kSample, "--max-faces: expected a whole number of faces, 1 or more, got 'x'"},
+      {"compare --threads -1 " + kSample + " " + kSample,
+       "--threads: expected a whole number of threads, 0 or more (0: all cores), got '-1'"},
+      {"compare --samples 1e3 " + kSample + " " + kSample,
+       "--samples: expected a whole number of samples, 0 or more, got '1e3'"},
+  };
+  for (const Case& c : cases) {
+    const CommandResult r = run(c.arguments);
+    EXPECT_EQ(r.exit_code, 2) << c.arguments;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.arguments << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
 TEST_F(CliTest, OutputNeverOverwritesTheInputWithoutForce) {
   const fs::path input = dir_ / "in.off";
   fs::copy_file(kSample, input);
