@@ -44,6 +44,11 @@ foreach(target IN LISTS MESH567_FUZZ_READER_TARGETS MESH567_FUZZ_PIPELINE_TARGET
   else()
     set(libraries mesh567_core)
   endif()
+  # The pipeline target checks "on the input surface" with the tests' brute force, not the library's BVH.
+  set(extra_sources)
+  if(target STREQUAL "fuzz_remesh")
+    set(extra_sources ${PROJECT_SOURCE_DIR}/verify/support/surface_distance.cpp)
+  endif()
 
   if(MESH567_BUILD_FUZZERS)
     list(TRANSFORM libraries APPEND _fuzz OUTPUT_VARIABLE fuzz_libraries)
@@ -51,9 +56,10 @@ foreach(target IN LISTS MESH567_FUZZ_READER_TARGETS MESH567_FUZZ_PIPELINE_TARGET
     target_compile_options(${target} PRIVATE ${MESH567_WARNINGS} -fsanitize=fuzzer)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
     target_link_libraries(${target} PRIVATE ${fuzz_libraries})
+    target_sources(${target} PRIVATE ${extra_sources})
   endif()
 
-  add_executable(${target}_replay ${target}.cc replay_main.cc)
+  add_executable(${target}_replay ${target}.cc replay_main.cc ${extra_sources})
   target_compile_options(${target}_replay PRIVATE ${MESH567_WARNINGS})
   target_link_libraries(${target}_replay PRIVATE ${libraries})
   add_test(NAME ${target}_replay

@@ -9,6 +9,8 @@
 //  - decimation added faces or removed an odd number, or its stop reason disagrees with the target
 //    (target_reached with more faces than the target, no_flip_possible with at most as many);
 //  - the stop reason, the stage reports or the final face count disagree with the options;
+//  - an output vertex is farther than 1e-9 of the diagonal from the input surface (ALGORITHM.md §5.6:
+//    every stage keeps every vertex on it; checked by brute force, on inputs of up to kMaxCheckedFaces);
 //  - two runs on the same input and options differ (checked for inputs that ask for it).
 #include <algorithm>
 #include <array>
@@ -22,9 +24,10 @@
 
 #include "core/mesh_stats.hpp"
 #include "core/remesh_options.hpp"
-#include "fuzz/pipeline_case.hpp"
 #include "core/validate.hpp"
+#include "fuzz/pipeline_case.hpp"
 #include "reference/remesh.hpp"
+#include "verify/support/surface_distance.hpp"
 
 namespace {
 
@@ -33,7 +36,8 @@ using mesh567::Stage;
 using mesh567::TriangleSoup;
 
 using mesh567::fuzz::kOptionBytes;
-//! Test mode checks every invariant after every mutation, O(E) each: only on small meshes.
+//! Test mode checks every invariant after every mutation, O(E) each, and the surface check is O(V * F):
+//! only on small meshes.
 constexpr std::size_t kMaxCheckedFaces = 300;
 
 void require(bool condition) {
@@ -125,6 +129,9 @@ void check(const TriangleSoup& input, const mesh567::MeshStats& before, const Re
   require(after.components == before.components);
   require(after.euler_characteristic == before.euler_characteristic);
   require(sorted_genera(after) == sorted_genera(before));
+  if (input.triangles.size() <= kMaxCheckedFaces) {
+    require(mesh567::verify::positions_off_surface(result.mesh, input).empty());
+  }
 
   const std::size_t target = o.target_faces.value_or(input.triangles.size());
   const bool decimated = std::find(stages.begin(), stages.end(), Stage::decimate) != stages.end();
