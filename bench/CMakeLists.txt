@@ -22,10 +22,3 @@ add_executable(write_input write_input.cpp)
 target_compile_options(write_input PRIVATE ${MESH567_WARNINGS})
 target_link_libraries(write_input PRIVATE mesh567_bench_inputs mesh567_core)
 
-# Genus 2-5 inputs come from the test generators' voxel pretzel (deterministic), when tests are built.
-if(TARGET mesh567_verify_support)
-  foreach(name conversion_bench pipeline_bench)
-    target_link_libraries(${name} PRIVATE mesh567_verify_support)
-    target_compile_definitions(${name} PRIVATE MESH567_BENCH_PRETZEL=1)
-  endforeach()
-endif()

@@ -1,16 +1,17 @@
 // Conversion to 5-6-7 (low-valence removal, 1-to-9 subdivision, high-valence removal) on irregular
-// geodesic spheres, a noisy torus and CGAL meshes: the optimized implementation at every size, the
-// reference beside it on the small inputs. Counter output_faces_per_s is the goal's unit.
+// geodesic spheres, noisy tori of genus 1-5, CGAL meshes and bunny00 after two midpoint subdivisions: the
+// optimized implementation at every size, the reference beside it on the small inputs. Counter
+// output_faces_per_s is the goal's unit.
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <map>
+#include <string>
+#include <utility>
 
 #include "bench/inputs.hpp"
 #include "optimized/convert.hpp"
 #include "reference/convert.hpp"
-#ifdef MESH567_BENCH_PRETZEL
-#include "verify/support/closed_mesh_generators.hpp"
-#endif
 
 namespace mesh567::bench {
 namespace {
@@ -22,9 +23,24 @@ const TriangleSoup& sphere(std::size_t faces) {
   return it->second;
 }
 
-const TriangleSoup& torus() {
-  static const TriangleSoup soup = irregular(noisy_torus(1000, 250, 0.3, 11), 0.03, 13);
-  return soup;
+// Arguments: genus, faces.
+const TriangleSoup& torus(const benchmark::State& state) {
+  static std::map<std::pair<std::int64_t, std::int64_t>, TriangleSoup> cache;
+  const std::pair key{state.range(0), state.range(1)};
+  auto it = cache.find(key);
+  if (it == cache.end()) {
+    it = cache.emplace(key, irregular_torus(static_cast<int>(key.first), static_cast<std::size_t>(key.second))).first;
+  }
+  return it->second;
+}
+
+// A CGAL mesh after `levels` midpoint subdivisions.
+const TriangleSoup& real(const char* name, int levels) {
+  static std::map<std::pair<std::string, int>, TriangleSoup> cache;
+  const std::pair<std::string, int> key{name, levels};
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, midpoint_subdivision(cgal_mesh(name), levels)).first;
+  return it->second;
 }
 
 void report(benchmark::State& state, const TriangleSoup& input, std::size_t output_faces) {
@@ -54,6 +70,10 @@ void convert_optimized(benchmark::State& state, const TriangleSoup& input, unsig
 }
 
 void convert_reference(benchmark::State& state, const TriangleSoup& input) {
+  if (input.triangles.empty()) {
+    state.SkipWithError("input missing");
+    return;
+  }
   const reference::Mesh base = reference::to_openmesh(input);
   reference::Mesh mesh;
   for (auto _ : state) {
@@ -71,21 +91,14 @@ void BM_ConvertOptimized_Sphere(benchmark::State& state) {
   convert_optimized(state, sphere(static_cast<std::size_t>(state.range(0))), static_cast<unsigned>(state.range(1)));
 }
 void BM_ConvertReference_Sphere(benchmark::State& state) { convert_reference(state, sphere(static_cast<std::size_t>(state.range(0)))); }
-void BM_ConvertOptimized_Torus(benchmark::State& state) { convert_optimized(state, torus()); }
-void BM_ConvertOptimized_Cgal(benchmark::State& state, const char* name) { convert_optimized(state, cgal_mesh(name)); }
-void BM_ConvertReference_Cgal(benchmark::State& state, const char* name) { convert_reference(state, cgal_mesh(name)); }
-
-#ifdef MESH567_BENCH_PRETZEL
-// The voxel pretzel of genus g (valences 4, 6 and 8 by construction), about 220K faces for g = 3.
-void BM_ConvertOptimized_Pretzel(benchmark::State& state) {
-  convert_optimized(state, verify::pretzel(static_cast<int>(state.range(0)), 40));
+void BM_ConvertOptimized_Torus(benchmark::State& state) { convert_optimized(state, torus(state)); }
+void BM_ConvertReference_Torus(benchmark::State& state) { convert_reference(state, torus(state)); }
+void BM_ConvertOptimized_Cgal(benchmark::State& state, const char* name, int levels) {
+  convert_optimized(state, real(name, levels));
 }
-void BM_ConvertReference_Pretzel(benchmark::State& state) {
-  convert_reference(state, verify::pretzel(static_cast<int>(state.range(0)), 40));
+void BM_ConvertReference_Cgal(benchmark::State& state, const char* name, int levels) {
+  convert_reference(state, real(name, levels));
 }
-BENCHMARK(BM_ConvertOptimized_Pretzel)->DenseRange(2, 5)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_ConvertReference_Pretzel)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime();
-#endif
 
 // CPU time counts every thread (MeasureProcessCPUTime), so that 1 and 2 threads can be read side by side.
 BENCHMARK(BM_ConvertOptimized_Sphere)
@@ -95,11 +108,23 @@ BENCHMARK(BM_ConvertOptimized_Sphere)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 BENCHMARK(BM_ConvertReference_Sphere)->Arg(20000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_ConvertOptimized_Torus)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_ConvertOptimized_Cgal, bunny00, "bunny00")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_ConvertReference_Cgal, bunny00, "bunny00")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_ConvertOptimized_Cgal, armadillo, "armadillo")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_ConvertReference_Cgal, armadillo, "armadillo")->Unit(benchmark::kMillisecond)->UseRealTime();
+// Tori of genus 1-5 at 100K faces, and genus 3 at 1M.
+BENCHMARK(BM_ConvertOptimized_Torus)
+    ->ArgNames({"genus", "faces"})
+    ->ArgsProduct({{1, 2, 3, 4, 5}, {100000}})
+    ->Args({3, 1000000})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_ConvertReference_Torus)
+    ->ArgNames({"genus", "faces"})
+    ->ArgsProduct({{1, 2, 3, 4, 5}, {100000}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_ConvertOptimized_Cgal, bunny00, "bunny00", 0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ConvertReference_Cgal, bunny00, "bunny00", 0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ConvertOptimized_Cgal, armadillo, "armadillo", 0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ConvertReference_Cgal, armadillo, "armadillo", 0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ConvertOptimized_Cgal, bunny00_subdivided2, "bunny00", 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace mesh567::bench

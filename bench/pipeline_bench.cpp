@@ -1,5 +1,6 @@
-// The whole pipeline (conversion, decimation to the input's face count, enhancement) on an irregular
-// geodesic sphere, the noisy torus and CGAL meshes; the reference beside it on the small inputs.
+// The whole pipeline (conversion, decimation to the input's face count, enhancement) on irregular
+// geodesic spheres, noisy tori of genus 1-5, CGAL meshes and bunny00 after two midpoint subdivisions;
+// the reference beside it on the small inputs.
 // peak_rss_mb is the process's peak resident set after the run (getrusage), so run one benchmark per
 // process (--benchmark_filter) to read it for that benchmark alone.
 #include <benchmark/benchmark.h>
@@ -10,9 +11,6 @@
 #include "bench/inputs.hpp"
 #include "optimized/remesh.hpp"
 #include "reference/remesh.hpp"
-#ifdef MESH567_BENCH_PRETZEL
-#include "verify/support/closed_mesh_generators.hpp"
-#endif
 
 namespace mesh567::bench {
 namespace {
@@ -58,20 +56,20 @@ void BM_PipelineOptimized_Sphere(benchmark::State& state) {
 void BM_PipelineReference_Sphere(benchmark::State& state) {
   run(state, sphere(static_cast<std::size_t>(state.range(0))), reference::remesh);
 }
+// Arguments: genus, faces.
 void BM_PipelineOptimized_Torus(benchmark::State& state) {
-  static const TriangleSoup torus = irregular(noisy_torus(1000, 250, 0.3, 11), 0.03, 13);
-  run(state, torus, optimized::remesh);
+  run(state, irregular_torus(static_cast<int>(state.range(0)), static_cast<std::size_t>(state.range(1))), optimized::remesh);
 }
-void BM_PipelineOptimized_Cgal(benchmark::State& state, const char* name) { run(state, cgal_mesh(name), optimized::remesh); }
-void BM_PipelineReference_Cgal(benchmark::State& state, const char* name) { run(state, cgal_mesh(name), reference::remesh); }
-
-#ifdef MESH567_BENCH_PRETZEL
-// The voxel pretzel of genus g at resolution 20 (about 55K faces for g = 3).
-void BM_PipelineOptimized_Pretzel(benchmark::State& state) {
-  run(state, verify::pretzel(static_cast<int>(state.range(0)), 20), optimized::remesh);
+void BM_PipelineReference_Torus(benchmark::State& state) {
+  run(state, irregular_torus(static_cast<int>(state.range(0)), static_cast<std::size_t>(state.range(1))), reference::remesh);
 }
-BENCHMARK(BM_PipelineOptimized_Pretzel)->DenseRange(2, 5)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
-#endif
+// A CGAL mesh after `levels` midpoint subdivisions.
+void BM_PipelineOptimized_Cgal(benchmark::State& state, const char* name, int levels) {
+  run(state, midpoint_subdivision(cgal_mesh(name), levels), optimized::remesh);
+}
+void BM_PipelineReference_Cgal(benchmark::State& state, const char* name, int levels) {
+  run(state, midpoint_subdivision(cgal_mesh(name), levels), reference::remesh);
+}
 
 // CPU time counts every thread (MeasureProcessCPUTime), so that 1 and 2 threads can be read side by side.
 BENCHMARK(BM_PipelineOptimized_Sphere)
@@ -82,9 +80,19 @@ BENCHMARK(BM_PipelineOptimized_Sphere)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 BENCHMARK(BM_PipelineReference_Sphere)->Arg(5000)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_PipelineOptimized_Torus)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_PipelineOptimized_Cgal, armadillo, "armadillo")->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_PipelineReference_Cgal, armadillo, "armadillo")->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PipelineOptimized_Torus)
+    ->ArgNames({"genus", "faces"})
+    ->ArgsProduct({{1, 2, 3, 4, 5}, {100000}})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_PipelineReference_Torus)->ArgNames({"genus", "faces"})->Args({3, 10000})->Iterations(1)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_PipelineOptimized_Cgal, bunny00, "bunny00", 0)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_PipelineOptimized_Cgal, armadillo, "armadillo", 0)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_PipelineReference_Cgal, armadillo, "armadillo", 0)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_PipelineOptimized_Cgal, bunny00_subdivided2, "bunny00", 2)->Iterations(1)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace mesh567::bench

@@ -3,14 +3,17 @@
 
 Usage: python3 bench/run_all.py [--build build/release] [--quick]
 
-- conversion_bench, decimation_bench and pipeline_bench (Google Benchmark, JSON into bench/results/);
-- the whole command-line pipeline (read, convert, decimate, enhance, write) on a 1M-face sphere under
-  /usr/bin/time -v, on 1 and 2 threads, for wall time and peak resident memory;
+- conversion_bench and decimation_bench (Google Benchmark, JSON into bench/results/), and pipeline_bench
+  one benchmark per process (so that each peak RSS is that input's own), on irregular spheres, noisy tori
+  of genus 1-5, CGAL's bunny00 and armadillo, and bunny00 after two midpoint subdivisions (~1.2M faces);
+- the whole command-line pipeline (read, convert, decimate, enhance, write) on the 1M-face sphere and on
+  the subdivided bunny under /usr/bin/time -v, on 1 and 2 threads, for wall time, peak resident memory
+  and the seconds of each stage;
 - one Markdown block between <!-- bench:begin --> and <!-- bench:end --> in bench/README.md, and the plot
   bench/results/decimation.svg (seconds per removed face against input size, every decimator).
 
---quick skips the ~9M-face decimation and the 1M-face command-line runs (minutes instead of ~20).
-The machine is shared: compare peers within one run, not across runs.
+--quick leaves out every case of ~3M converted faces or more and the command-line runs (about 5
+minutes instead of ~20). The machine is shared: compare peers within one run, not across runs.
 """
 import argparse
 import json
@@ -26,6 +29,16 @@ RESULTS = os.path.join(ROOT, "bench", "results")
 README = os.path.join(ROOT, "bench", "README.md")
 BEGIN, END = "<!-- bench:begin -->", "<!-- bench:end -->"
 
+# Google Benchmark filters (a leading "-" excludes). --quick drops the sphere arguments 524288 and 1000000,
+# the torus sizes 300000 and 1000000 and the subdivided bunny: every case of ~3M converted faces or more.
+QUICK_EXCLUDE = "-/(524288|1000000)(/|$)|faces:(300000|1000000)/|subdivided"
+PIPELINE = ("^BM_PipelineOptimized_Sphere/faces:(5000|1000000)/|^BM_PipelineReference_Sphere/|_Torus/|"
+            "^BM_PipelineOptimized_Cgal/(bunny00|armadillo)/")
+STAGES = ["low", "subdivide", "high", "decimate", "enhance"]
+# The decimators, as their benchmark families begin, in the tables' column order.
+DECIMATORS = [("DecimateOptimized", "ours (5-6-7)"), ("DecimateReference", "reference"),
+              ("DecimateOpenMeshQuadric", "OpenMesh ModQuadricT"), ("MeshoptSimplify", "meshopt_simplify")]
+
 
 def log(message):
     print(message, file=sys.stderr, flush=True)
@@ -40,8 +53,28 @@ def run_benchmark(build, program, name, extra):
         return json.load(f)
 
 
+def run_each(build, program, name, pattern, quick):
+    """Runs every benchmark of `program` matching `pattern` in a process of its own, one JSON for all."""
+    listing = subprocess.run([os.path.join(build, "bench", program), "--benchmark_list_tests",
+                              "--benchmark_filter=" + pattern], check=True, capture_output=True, text=True)
+    names = [n for n in listing.stdout.split() if n.startswith("BM_")]
+    if quick:
+        names = [n for n in names if not re.search(QUICK_EXCLUDE[1:], n)]
+    merged = None
+    for i, benchmark in enumerate(names):
+        data = run_benchmark(build, program, f"{name}_{i}", ["--benchmark_filter=^" + re.escape(benchmark) + "$"])
+        os.remove(os.path.join(RESULTS, f"{name}_{i}.json"))
+        if merged is None:
+            merged = data
+        else:
+            merged["benchmarks"] += data["benchmarks"]
+    with open(os.path.join(RESULTS, name + ".json"), "w") as f:
+        json.dump(merged, f, indent=2)
+    return merged
+
+
 def iterations(data):
-    return [b for b in data["benchmarks"] if b.get("run_type") == "iteration"]
+    return [b for b in data["benchmarks"] if b.get("run_type") == "iteration" and not b.get("error_occurred")]
 
 
 def seconds(run):
@@ -57,10 +90,15 @@ def fmt(value):
     return f"{value:.3g}"
 
 
+def short(name):
+    """The benchmark name without Google Benchmark's suffixes (/real_time, /iterations:1, ...)."""
+    return re.sub(r"/(real_time|process_time|iterations:\d+|min_time:[\d.]+s?)", "", name)
+
+
 def conversion_table(data):
-    rows = ["| input | output faces | seconds | output faces/s |", "|---|---|---|---|"]
+    rows = ["| input | input faces | output faces | seconds | output faces/s |", "|---|---|---|---|---|"]
     for run in iterations(data):
-        rows.append(f"| `{run['name'].split('/process_time')[0].split('/real_time')[0]}` | {fmt(run.get('output_faces', 0))} "
+        rows.append(f"| `{short(run['name'])}` | {fmt(run.get('input_faces', 0))} | {fmt(run.get('output_faces', 0))} "
                     f"| {seconds(run):.3f} | {fmt(run.get('output_faces_per_s', 0))} |")
     return rows
 
@@ -69,89 +107,131 @@ def removed(run):
     return run.get("input_faces", 0) - run.get("output_faces", 0)
 
 
+def decimation_case(run):
+    """(decimator family, input kind, input label) of a decimation_bench run."""
+    family, _, rest = short(run["name"]).partition("/")
+    decimator, _, kind = family.replace("BM_", "").partition("_")
+    if kind == "Torus":
+        genus, faces = re.match(r"genus:(\d+)/faces:(\d+)", rest).groups()
+        return decimator, "torus", f"torus genus {genus}, {fmt(int(faces))}"
+    if kind == "Cgal":
+        return decimator, "cgal", rest
+    return decimator, "sphere", f"sphere {fmt(int(rest))}"
+
+
 def decimation_table(data):
-    rows = ["| decimator / input faces | removed faces | seconds | removed faces/s |", "|---|---|---|---|"]
+    """One row per input, one column per decimator: seconds and removed faces per second."""
+    rows, cells = [], {}
     for run in iterations(data):
-        rows.append(f"| `{run['name'].split('/min_time')[0].split('/real_time')[0]}` | {fmt(removed(run))} "
-                    f"| {seconds(run):.3f} | {fmt(run.get('removed_faces_per_s', 0))} |")
-    fits = [b for b in data["benchmarks"] if b.get("aggregate_name") == "BigO"]
-    for fit in fits:
-        rows.append("")
-        rows.append(f"`{fit['name']}`: {fit.get('big_o')}, coefficient {fit.get('real_coefficient', fit.get('cpu_coefficient', 0)):.3g}")
-    return rows
+        decimator, _, label = decimation_case(run)
+        if label not in cells:
+            rows.append(label)
+            cells[label] = {"faces": f"{fmt(run['input_faces'])} → {fmt(run['output_faces'])}"}
+        if decimator == "DecimateOptimized":
+            cells[label]["faces"] = f"{fmt(run['input_faces'])} → {fmt(run['output_faces'])}"
+        cells[label][decimator] = f"{seconds(run):.2f} s ({fmt(run.get('removed_faces_per_s', 0))}/s)"
+    lines = ["| input | faces: converted → target | " + " | ".join(title for _, title in DECIMATORS) + " |",
+             "|---" * (2 + len(DECIMATORS)) + "|"]
+    for label in rows:
+        lines.append(f"| {label} | {cells[label]['faces']} | " +
+                     " | ".join(cells[label].get(d, "—") for d, _ in DECIMATORS) + " |")
+    for fit in (b for b in data["benchmarks"] if b.get("aggregate_name") == "BigO"):
+        lines += ["", f"`{fit['name']}`: {fit.get('big_o')}, coefficient "
+                      f"{fit.get('real_coefficient', fit.get('cpu_coefficient', 0)):.3g}"]
+    return lines
 
 
 def pipeline_table(data):
-    stages = ["low", "subdivide", "high", "decimate", "enhance"]
-    rows = ["| input | seconds | " + " | ".join(stages) + " | peak RSS MB |", "|---" * (3 + len(stages)) + "|"]
+    rows = ["| input | seconds | " + " | ".join(STAGES) + " | peak RSS MB |", "|---" * (3 + len(STAGES)) + "|"]
     for run in iterations(data):
-        cells = [f"{run[s + '_s']:.2f}" if s + "_s" in run else "" for s in stages]
-        rows.append(f"| `{run['name'].split('/iterations')[0]}` | {seconds(run):.2f} | " + " | ".join(cells) +
+        cells = [f"{run[s + '_s']:.2f}" if s + "_s" in run else "" for s in STAGES]
+        rows.append(f"| `{short(run['name'])}` | {seconds(run):.2f} | " + " | ".join(cells) +
                     f" | {run.get('peak_rss_mb', 0):.0f} |")
     return rows
 
 
 def plot(data, path):
-    """Seconds per removed face against input faces, log-log, one polyline per decimator."""
-    series = {}
+    """Seconds per removed face against converted faces, log-log: one colour per decimator, a line through
+    the spheres, circles for the tori and squares for the CGAL meshes."""
+    points = {}
     for run in iterations(data):
-        if removed(run) <= 0:
-            continue
-        family = run["name"].split("/")[0].replace("BM_", "")
-        series.setdefault(family, []).append((run["input_faces"], seconds(run) / removed(run)))
-    points = [p for s in series.values() for p in s if p[0] > 0]
-    if not points:
+        if removed(run) > 0 and run.get("input_faces", 0) > 0:
+            decimator, kind, _ = decimation_case(run)
+            points.setdefault((decimator, kind), []).append((run["input_faces"], seconds(run) / removed(run)))
+    every = [p for pts in points.values() for p in pts]
+    if not every:
         return
-    width, height, margin = 640, 400, 60
-    xs = [math.log10(p[0]) for p in points]
-    ys = [math.log10(p[1]) for p in points]
+    width, height, margin, right = 720, 420, 60, 170
+    xs = [math.log10(p[0]) for p in every]
+    ys = [math.log10(p[1]) for p in every]
     x0, x1, y0, y1 = min(xs), max(xs), min(ys) - 0.1, max(ys) + 0.1
 
     def to_px(x, y):
-        return (margin + (math.log10(x) - x0) / max(x1 - x0, 1e-9) * (width - 2 * margin),
+        return (margin + (math.log10(x) - x0) / max(x1 - x0, 1e-9) * (width - margin - right),
                 height - margin - (math.log10(y) - y0) / max(y1 - y0, 1e-9) * (height - 2 * margin))
 
-    colours = ["#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e"]
+    colours = dict(zip((d for d, _ in DECIMATORS), ["#1b9e77", "#d95f02", "#7570b3", "#e7298a"]))
     parts = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" font-family="sans-serif" font-size="12">',
              f'<rect width="{width}" height="{height}" fill="white"/>',
-             f'<text x="{width / 2}" y="20" text-anchor="middle">decimation: seconds per removed face vs input faces (log-log)</text>']
+             f'<text x="{width / 2}" y="20" text-anchor="middle">decimation: seconds per removed face vs converted faces (log-log)</text>']
     for k in range(math.floor(x0), math.ceil(x1) + 1):
         px, _ = to_px(10 ** k, 10 ** y0)
-        if margin <= px <= width - margin:
+        if margin <= px <= width - right:
             parts.append(f'<line x1="{px:.1f}" y1="{margin}" x2="{px:.1f}" y2="{height - margin}" stroke="#ddd"/>')
             parts.append(f'<text x="{px:.1f}" y="{height - margin + 16}" text-anchor="middle">1e{k}</text>')
     for k in range(math.floor(y0), math.ceil(y1) + 1):
         _, py = to_px(10 ** x0, 10 ** k)
         if margin <= py <= height - margin:
-            parts.append(f'<line x1="{margin}" y1="{py:.1f}" x2="{width - margin}" y2="{py:.1f}" stroke="#ddd"/>')
+            parts.append(f'<line x1="{margin}" y1="{py:.1f}" x2="{width - right}" y2="{py:.1f}" stroke="#ddd"/>')
             parts.append(f'<text x="{margin - 6}" y="{py + 4:.1f}" text-anchor="end">1e{k}</text>')
-    for i, (family, pts) in enumerate(sorted(series.items())):
-        pts = sorted(p for p in pts if p[0] > 0)
-        colour = colours[i % len(colours)]
-        path_points = " ".join(f"{x:.1f},{y:.1f}" for x, y in (to_px(*p) for p in pts))
-        parts.append(f'<polyline points="{path_points}" fill="none" stroke="{colour}" stroke-width="2"/>')
-        parts.append(f'<text x="{width - margin + 4}" y="{margin + 16 * i}" fill="{colour}" text-anchor="end">{family}</text>')
+    for (decimator, kind), pts in sorted(points.items()):
+        colour = colours.get(decimator, "black")
+        pixels = [to_px(*p) for p in sorted(pts)]
+        if kind == "sphere":
+            path_points = " ".join(f"{x:.1f},{y:.1f}" for x, y in pixels)
+            parts.append(f'<polyline points="{path_points}" fill="none" stroke="{colour}" stroke-width="2"/>')
+        for x, y in pixels:
+            if kind == "torus":
+                parts.append(f'<circle cx="{x:.1f}" cy="{y:.1f}" r="4" fill="none" stroke="{colour}" stroke-width="1.5"/>')
+            elif kind == "cgal":
+                parts.append(f'<rect x="{x - 4:.1f}" y="{y - 4:.1f}" width="8" height="8" fill="{colour}"/>')
+    legend_x = width - right + 16
+    for i, (decimator, title) in enumerate(DECIMATORS):
+        parts.append(f'<text x="{legend_x}" y="{margin + 16 * i}" fill="{colours[decimator]}">{title}</text>')
+    for i, text in enumerate(["line: spheres", "circles: tori, genus 1-5", "squares: CGAL meshes"]):
+        parts.append(f'<text x="{legend_x}" y="{margin + 16 * (len(DECIMATORS) + 1 + i)}">{text}</text>')
     parts.append("</svg>")
     with open(path, "w") as f:
         f.write("\n".join(parts) + "\n")
 
 
-def whole_pipeline(build, faces, threads):
-    """Wall seconds and peak RSS of `mesh567 remesh` on the bench sphere, read and write included."""
+def whole_pipeline(build, name, write_args, threads):
+    """Wall seconds, peak RSS and per-stage seconds of `mesh567 remesh` on a bench input, read and write
+    included (the stages are what remesh prints on stderr)."""
     with tempfile.TemporaryDirectory() as work:
-        source = os.path.join(work, "sphere.ply")
-        subprocess.run([os.path.join(build, "bench", "write_input"), "sphere", str(faces), source], check=True)
+        source = os.path.join(work, "input.ply")
+        subprocess.run([os.path.join(build, "bench", "write_input")] + write_args + [source], check=True)
         rows = []
         for n in threads:
             command = ["/usr/bin/time", "-v", os.path.join(build, "app", "mesh567"), "remesh", source, "-o",
-                       os.path.join(work, "out.ply"), "--threads", str(n), "-q"]
+                       os.path.join(work, "out.ply"), "--threads", str(n)]
             log("running " + " ".join(command))
             done = subprocess.run(command, check=True, capture_output=True, text=True)
             wall = re.search(r"Elapsed \(wall clock\) time.*: (?:(\d+):)?(\d+):([\d.]+)", done.stderr)
             rss = re.search(r"Maximum resident set size \(kbytes\): (\d+)", done.stderr)
+            stages = dict(re.findall(r"^(\w+)\s+([\d.]+) s\s", done.stderr, re.MULTILINE))
             h, m, s = wall.groups()
-            rows.append((n, int(h or 0) * 3600 + int(m) * 60 + float(s), int(rss.group(1)) / 1024))
+            rows.append((name, n, int(h or 0) * 3600 + int(m) * 60 + float(s), int(rss.group(1)) / 1024, stages))
         return rows
+
+
+def whole_pipeline_table(rows):
+    lines = ["| input | threads | wall seconds | peak RSS MB | " + " | ".join(STAGES) + " |",
+             "|---" * (4 + len(STAGES)) + "|"]
+    for name, n, wall, rss, stages in rows:
+        lines.append(f"| {name} | {n} | {wall:.2f} | {rss:.0f} | " +
+                     " | ".join(f"{float(stages[s]):.2f}" if s in stages else "" for s in STAGES) + " |")
+    return lines
 
 
 def write_readme(block):
@@ -177,25 +257,26 @@ def main():
             sys.exit(f"run_all.py: {args.build}/bench/{program} is missing; build with "
                      f"`cmake --preset release && cmake --build build/release -j2`")
     os.makedirs(RESULTS, exist_ok=True)
-    quick_filter = ["--benchmark_filter=-.*/1000000($|/)"] if args.quick else []
+    quick_filter = ["--benchmark_filter=" + QUICK_EXCLUDE] if args.quick else []
     conversion = run_benchmark(args.build, "conversion_bench", "conversion", quick_filter)
     decimation = run_benchmark(args.build, "decimation_bench", "decimation", quick_filter)
-    pipeline = run_benchmark(args.build, "pipeline_bench", "pipeline",
-                             ["--benchmark_filter=Sphere/faces:(5000|1000000)"] if not args.quick
-                             else ["--benchmark_filter=Sphere/faces:5000"])
+    pipeline = run_each(args.build, "pipeline_bench", "pipeline", PIPELINE, args.quick)
     plot(decimation, os.path.join(RESULTS, "decimation.svg"))
-    block = [f"Measured by `python3 bench/run_all.py` ({conversion['context'].get('num_cpus')} CPUs, "
-             f"{conversion['context'].get('date')}); JSON in `bench/results/`.", "",
+    block = [f"Measured by `python3 bench/run_all.py{' --quick' if args.quick else ''}` "
+             f"({conversion['context'].get('num_cpus')} CPUs, {conversion['context'].get('date')}); "
+             "JSON in `bench/results/`.", "",
              "**Conversion** (low-valence removal, 1-to-9, high-valence removal):", ""] + conversion_table(conversion)
-    block += ["", "**Decimation** back to the input face count, with its peers on the same meshes:", ""]
+    block += ["", "**Decimation** of the converted mesh back to the face count before conversion, every decimator "
+              "on the same mesh and target (seconds, and removed faces per second); — is not run: the reference "
+              "only on small inputs, OpenMesh not at ~10M faces (about 4 minutes each) nor on the 300K torus:", ""]
     block += decimation_table(decimation)
     block += ["", "![decimation time per removed face](results/decimation.svg)", "",
-              "**Pipeline in process** (`remesh`, default options):", ""] + pipeline_table(pipeline)
+              "**Pipeline in process** (`remesh`, default options, one process per row):", ""] + pipeline_table(pipeline)
     if not args.quick:
-        rows = whole_pipeline(args.build, 1000000, [1, 2])
-        block += ["", "**Whole command line** on the 1M-face sphere (`mesh567 remesh`, read and write included, "
-                  "`/usr/bin/time -v`):", "", "| threads | wall seconds | peak RSS MB |", "|---|---|---|"]
-        block += [f"| {n} | {wall:.2f} | {rss:.0f} |" for n, wall, rss in rows]
+        rows = whole_pipeline(args.build, "sphere 1M", ["sphere", "1000000"], [1, 2])
+        rows += whole_pipeline(args.build, "bunny00 subdivided twice", ["subdivided", "bunny00", "2"], [1, 2])
+        block += ["", "**Whole command line** (`mesh567 remesh`, read and write included, `/usr/bin/time -v`; "
+                  "stage seconds as `remesh` prints them):", ""] + whole_pipeline_table(rows)
     write_readme(block)
     log("wrote " + README)
 
