@@ -7,7 +7,10 @@
 #include <string>
 
 #include "core/numeric/face_geometry.hpp"
+#include "core/numeric/star_landing.hpp"
+#include "core/numeric/surface_normals.hpp"
 #include "core/numeric/surface_stars.hpp"
+#include "core/numeric/tangential_step.hpp"
 #include "core/validate.hpp"
 #include "optimized/parallel_for.hpp"
 
@@ -18,22 +21,26 @@ namespace {
 // correspondence a few, starting a thread a few tens.
 constexpr std::size_t kMinVerticesPerThread = 256;
 
-// The fold guard (§5.5): every face around v, with v at x and its other corners at `current`, is not
-// degenerate and keeps a positive dot product with its area vector at `current`.
-bool is_safe(const HalfEdgeMesh& mesh, Index v, const Vec3& x, const std::vector<Vec3>& current) {
+// The guard (§5.5): every face around v, with v at x and correspondence k and its other corners at
+// `current` and `correspondence`, is not degenerate, and stays upright if it was.
+bool is_safe(const HalfEdgeMesh& mesh, Index v, const Vec3& x, VertexIndex k, const std::vector<Vec3>& current,
+             const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals) {
   const Index first = mesh.out(v);
   Index h = first;
   do {
-    const Index a = mesh.tip(h);
-    const Index b = mesh.opposite(h);
+    Triangle t{v, mesh.tip(h), mesh.opposite(h)};
     h = mesh.rotate(h);
-    Triangle t{v, a, b};
     std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
     std::array<Vec3, 3> after{};
     for (std::size_t i = 0; i < 3; ++i) after[i] = t[i] == v ? x : current[t[i]];
     if (numeric::is_degenerate(after[0], after[1], after[2])) return false;
-    const Vec3 before = numeric::area_vector(current[t[0]], current[t[1]], current[t[2]]);
-    if (!(dot(numeric::area_vector(after[0], after[1], after[2]), before) > 0.0)) return false;
+    const Vec3 direction_before =
+        (normals[correspondence[t[0]]] + normals[correspondence[t[1]]]) + normals[correspondence[t[2]]];
+    if (!numeric::faces_along(current[t[0]], current[t[1]], current[t[2]], direction_before)) continue;
+    std::array<Vec3, 3> corner_normal{};
+    for (std::size_t i = 0; i < 3; ++i) corner_normal[i] = normals[t[i] == v ? k : correspondence[t[i]]];
+    const Vec3 direction_after = (corner_normal[0] + corner_normal[1]) + corner_normal[2];
+    if (!numeric::faces_along(after[0], after[1], after[2], direction_after)) return false;
   } while (h != first);
   return true;
 }
@@ -61,16 +68,18 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const TriangleSoup& input_surface, con
   }
 
   const numeric::SurfaceStars stars(input_surface);
+  const std::vector<Vec3> normals = numeric::vertex_normals(stars);
   std::vector<VertexIndex> correspondence(slots, 0);
   parallel_for(slots, options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
     for (auto v = static_cast<Index>(begin); v < end; ++v) {
-      if (mesh.vertex_live(v) && !fixed[v]) correspondence[v] = stars.nearest_star_vertex(mesh.position(v));
+      if (!mesh.vertex_live(v)) continue;
+      correspondence[v] = fixed[v] ? v : numeric::land_near(stars, mesh.position(v)).corner;
     }
   });
 
-  // Proposals come from the positions at the start of the iteration (Jacobi), so that each is a
-  // function of `start` and `correspondence` alone and they are computed in parallel; only the
-  // acceptance pass, sequential in ascending index, sees earlier acceptances.
+  // Proposals come from the positions and correspondences at the start of the iteration (Jacobi), so
+  // that they are computed in parallel; only the acceptance pass, sequential in ascending index, sees
+  // earlier acceptances.
   std::vector<Vec3> start;
   std::vector<Vec3> accepted;
   std::vector<Vec3> proposed(slots);
@@ -92,25 +101,25 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const TriangleSoup& input_surface, con
         Vec3 sum{};
         for (const Index w : ring) sum = sum + start[w];
         const Vec3 centroid = sum / static_cast<double>(ring.size());
-        const Vec3& p = start[v];
-        const Vec3 relaxed = p + options.speed * (centroid - p);
-        proposed[v] = stars.project(relaxed, correspondence[v]).point;
-        proposed_correspondence[v] = stars.nearest_in_star(correspondence[v], proposed[v]).vertex;
+        const Vec3 relaxed = numeric::tangential_step(start[v], centroid, normals[correspondence[v]], options.speed);
+        const numeric::StarLanding landing = numeric::land_on_star(stars, relaxed, correspondence[v]);
+        proposed[v] = landing.point;
+        proposed_correspondence[v] = landing.corner;
       }
     });
 
     accepted = start;
     for (Index v = 0; v < slots; ++v) {
       if (!mesh.vertex_live(v) || fixed[v]) continue;
-      if (is_safe(mesh, v, proposed[v], accepted)) {
+      if (is_safe(mesh, v, proposed[v], proposed_correspondence[v], accepted, correspondence, normals)) {
         accepted[v] = proposed[v];
         correspondence[v] = proposed_correspondence[v];
         continue;
       }
-      const Vec3 fallback = stars.project(accepted[v], correspondence[v]).point;
-      if (is_safe(mesh, v, fallback, accepted)) {
-        accepted[v] = fallback;
-        correspondence[v] = stars.nearest_in_star(correspondence[v], fallback).vertex;
+      const numeric::StarLanding fallback = numeric::land_on_star(stars, accepted[v], correspondence[v]);
+      if (is_safe(mesh, v, fallback.point, fallback.corner, accepted, correspondence, normals)) {
+        accepted[v] = fallback.point;
+        correspondence[v] = fallback.corner;
       } else {
         ++result.rejected_moves;
       }

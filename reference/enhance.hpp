@@ -1,6 +1,7 @@
 #pragma once
-//! Phase 5 of the pipeline: Laplacian relaxation with back-projection onto the input surface, feature
-//! vertices held fixed (ALGORITHM.md, section 5, is the normative text). Connectivity never changes.
+//! Phase 5 of the pipeline: tangential Laplacian relaxation with back-projection onto the input surface,
+//! guarded so that no face turns to face into the surface, feature vertices held fixed (ALGORITHM.md,
+//! section 5, is the normative text). Connectivity never changes.
 
 #include <cstddef>
 #include <vector>
@@ -12,7 +13,8 @@
 namespace mesh567::reference {
 
 struct EnhanceOptions {
-  //! Each relaxation moves a vertex this fraction of the way to its neighbours' centroid.
+  //! Each relaxation moves a vertex this fraction of the way to its neighbours' centroid, within the plane
+  //! normal to the input surface at the vertex's correspondence.
   double speed = 0.1;
   //! Number of relax-then-project iterations.
   int iterations = 10;
@@ -25,24 +27,24 @@ struct EnhanceResult {
   std::size_t iterations = 0;
   //! Live pipeline vertices held fixed because they are input feature vertices.
   std::size_t fixed_vertices = 0;
-  //! (vertex, iteration) pairs in which the fold guard refused both the relaxed-and-projected position
-  //! and the projection of the vertex's current position, so the vertex stayed where it was.
+  //! (vertex, iteration) pairs in which the guard refused both the relaxed-and-projected position and the
+  //! projection of the vertex's current position, so the vertex stayed where it was.
   std::size_t rejected_moves = 0;
 };
 
 //! Relaxes and back-projects every live vertex of `mesh` onto `input_surface`, except the feature
 //! vertices: pipeline vertex i is one when i < input vertex count and feature_vertices(...)[i]; the
 //! conversion phases keep input vertex i as vertex i at its input position, and decimation keeps it
-//! there when it is pinned (DecimateOptions::pinned). Each iteration proposes every move from the
-//! positions at its start, then accepts them in ascending vertex index under a fold guard (ALGORITHM.md
-//! 5.5): a move that would make a face around the vertex degenerate (face_geometry.hpp) or turn it over
-//! is replaced by the projection of the vertex's current position, or refused (counted in
-//! rejected_moves).
-//! Guarantees: the face list is unchanged; feature vertices are bitwise unmoved; a face that is not
-//! degenerate stays so, and no accepted move turns a face over, hence a mesh that validate() accepts
-//! stays valid (a face a vertex moved in is never degenerate, one no vertex moved in is unchanged). A
-//! vertex that ever moved lies on an input triangle (up to the rounding of the closest-point formula);
-//! one whose moves were all refused keeps its position.
+//! there when it is pinned (DecimateOptions::pinned). Every vertex has a correspondence, an input vertex
+//! whose star it lies on; a face is upright when it faces along the sum of its corners' input vertex
+//! normals there (ALGORITHM.md 5.4). Each iteration proposes every move from the state at its start,
+//! then accepts them in ascending vertex index under a guard (5.5): a move that would make a face around
+//! the vertex degenerate (face_geometry.hpp) or an upright one reversed is replaced by the projection of
+//! the vertex's current position, or refused (counted in rejected_moves).
+//! Guarantees: the face list is unchanged; feature vertices are bitwise unmoved; no accepted move makes
+//! a face degenerate, hence a mesh that validate() accepts stays valid; the number of reversed faces
+//! never increases (so a mesh with none keeps none). A vertex that ever moved lies on an input triangle
+//! (up to the rounding of the closest-point formula); one whose moves were all refused keeps its position.
 //! Throws std::invalid_argument when the input surface is not valid (validate()), a feature vertex is
 //! not at its input position, or an option is not finite or iterations is negative.
 //! O(V log V) to find the first correspondences, then O(V) per iteration.

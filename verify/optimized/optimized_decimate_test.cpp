@@ -5,7 +5,7 @@
 // collapses and flips (same output soup bit for bit, same counts, same stop reason); its own checking
 // mode (every cached cost against a fresh evaluation after every operation) passes; the result stays
 // a valid 5-6-7 mesh of the same Euler characteristic; enhancement then moves every vertex to the
-// same bits, with the same fold-guard decisions.
+// same bits, with the same guard decisions.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
@@ -172,7 +172,7 @@ RC_GTEST_PROP(OptimizedEnhancement, MatchesReference, ()) {
   RC_ASSERT(orr.iterations == rr.iterations);
   RC_ASSERT(orr.fixed_vertices == rr.fixed_vertices);
   RC_ASSERT(orr.rejected_moves == rr.rejected_moves);
-  RC_CLASSIFY(orr.rejected_moves > 0, "some move rejected by the fold guard");
+  RC_CLASSIFY(orr.rejected_moves > 0, "some move rejected by the guard");
 }
 
 }  // namespace

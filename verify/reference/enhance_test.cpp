@@ -1,8 +1,8 @@
 // Geometry enhancement: connectivity is untouched, feature vertices stay where they are, afterwards every
-// vertex lies on the input surface (checked by brute force over all input triangles), and the fold guard
-// keeps every face from collapsing or turning over. The pipeline properties run the whole reference
-// pipeline (conversion, pinned decimation, enhancement) and recompute every iteration from the formulas
-// of ALGORITHM.md 5.5, bit for bit.
+// vertex lies on the input surface (checked by brute force over all input triangles), the guard keeps
+// every face from collapsing, and no iteration adds a face reversed against the input's normals. The
+// pipeline properties run the whole reference pipeline (conversion, pinned decimation, enhancement) and
+// recompute every iteration from the formulas of ALGORITHM.md 5.4-5.5, bit for bit.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
@@ -40,7 +40,7 @@ double mean_edge_length(const TriangleSoup& soup) {
 
 //! Everything enhancement promises about positions (ALGORITHM.md 5.6), for a mesh whose vertex i < input
 //! size was input vertex i: the face list is kept, features are unmoved, and every other vertex lies on
-//! the input surface unless the fold guard refused all its moves, which leaves it bitwise where it was.
+//! the input surface unless the guard refused all its moves, which leaves it bitwise where it was.
 //! Returns how many vertices were left off the surface.
 std::size_t check_enhanced(const TriangleSoup& before, const TriangleSoup& after, const TriangleSoup& input,
                            const std::vector<Mesh::VertexHandle>& live, const std::vector<bool>& feature,
@@ -101,15 +101,18 @@ RC_GTEST_PROP(Enhance, JitteredMeshReturnsOntoTheSurface, ()) {
   RC_CLASSIFY(off_surface > 0, "guard kept a vertex off the surface");
 }
 
-//! ALGORITHM.md 5.5 recomputed on the soup, with neither OpenMesh nor the search grid: brute-force
-//! nearest input vertex, stars and rings rebuilt from the face lists. `fixed` is per soup vertex.
+//! ALGORITHM.md 5.4-5.5 recomputed on the soup, with neither OpenMesh nor the search grid nor the core
+//! helpers: brute-force nearest input vertex, stars, rings and normals rebuilt from the face lists.
+//! `fixed` is per soup vertex and, in this test, soup vertex i < input size is input vertex i.
+//! `reversed` holds the number of reversed faces (5.4) before the first iteration and after each one.
 struct Recomputed {
   std::vector<Vec3> positions;
   std::size_t rejected_moves = 0;
+  std::vector<std::size_t> reversed;
 };
 
 Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<bool>& fixed, const TriangleSoup& input,
-                                   const EnhanceOptions& options) {
+                                   const std::vector<VertexIndex>& input_index, const EnhanceOptions& options) {
   const auto canonical = [](Triangle t) {
     std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
     return t;
@@ -131,6 +134,12 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
       input_ring[t[k]].insert({t[(k + 1) % 3], t[(k + 2) % 3]});
     }
   }
+  std::vector<Vec3> normal(in.size());
+  for (std::size_t j = 0; j < in.size(); ++j) {
+    Vec3 sum{};
+    for (const Triangle& t : star[j]) sum = sum + cross(in[t[1]] - in[t[0]], in[t[2]] - in[t[0]]);
+    if (norm(sum) > 0.0) normal[j] = sum / norm(sum);
+  }
   const std::size_t n = mesh.positions.size();
   std::vector<std::set<VertexIndex>> ring(n);
   std::vector<std::vector<Triangle>> faces_around(n);
@@ -140,88 +149,116 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
       faces_around[t[k]].push_back(canonical(t));
     }
   }
-  const auto project = [&](const Vec3& q, VertexIndex c) {
-    Vec3 best{};
-    double best_d2 = std::numeric_limits<double>::infinity();
+  struct Landing {
+    Vec3 point;
+    double d2 = std::numeric_limits<double>::infinity();
+    VertexIndex corner = 0;
+  };
+  const auto land = [&](const Vec3& q, VertexIndex c) {
+    Landing best;
+    Triangle landed{};
     for (const Triangle& t : star[c]) {
       const Vec3 x = numeric::closest_point_on_triangle(q, in[t[0]], in[t[1]], in[t[2]]);
-      if (squared_norm(q - x) < best_d2) {
-        best = x;
-        best_d2 = squared_norm(q - x);
+      if (squared_norm(q - x) < best.d2) {
+        best = {x, squared_norm(q - x), 0};
+        landed = t;
       }
+    }
+    best.corner = landed[0];
+    for (const VertexIndex k : landed) {
+      const double d2 = squared_norm(in[k] - best.point);
+      const double best_d2 = squared_norm(in[best.corner] - best.point);
+      if (d2 < best_d2 || (d2 == best_d2 && k < best.corner)) best.corner = k;
     }
     return best;
   };
-  const auto correspondence_of = [&](const Vec3& p, VertexIndex c) {
-    VertexIndex best = c;
-    for (const VertexIndex j : input_ring[c]) {
-      const double d2 = squared_norm(in[j] - p);
-      const double best_d2 = squared_norm(in[best] - p);
-      if (d2 < best_d2 || (d2 == best_d2 && j < best)) best = j;
-    }
-    return best;
+  std::vector<VertexIndex> c(n, 0);
+  const auto upright = [&](const Triangle& t, const std::vector<Vec3>& p) {
+    const Vec3 direction = (normal[c[t[0]]] + normal[c[t[1]]]) + normal[c[t[2]]];
+    return dot(cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]), direction) > 0.0;
   };
-  const auto safe = [&](std::size_t v, const Vec3& x, const std::vector<Vec3>& q) {
-    for (const Triangle& t : faces_around[v]) {
-      std::array<Vec3, 3> moved{};
-      for (std::size_t k = 0; k < 3; ++k) moved[k] = t[k] == v ? x : q[t[k]];
-      const Vec3 before = numeric::area_vector(q[t[0]], q[t[1]], q[t[2]]);
-      if (numeric::is_degenerate(moved[0], moved[1], moved[2]) ||
-          !(dot(numeric::area_vector(moved[0], moved[1], moved[2]), before) > 0.0)) {
-        return false;
-      }
+  const auto count_reversed = [&](const std::vector<Vec3>& p) {
+    return static_cast<std::size_t>(std::count_if(mesh.triangles.begin(), mesh.triangles.end(),
+                                                  [&](const Triangle& t) { return !upright(canonical(t), p); }));
+  };
+  // Evaluates the candidate by trying it: v at x with correspondence k, then restores v.
+  const auto safe = [&](std::size_t v, const Vec3& x, VertexIndex k, std::vector<Vec3>& q) {
+    const Vec3 position = q[v];
+    const VertexIndex correspondence = c[v];
+    std::vector<bool> was_upright;
+    for (const Triangle& t : faces_around[v]) was_upright.push_back(upright(t, q));
+    q[v] = x;
+    c[v] = k;
+    bool ok = true;
+    for (std::size_t f = 0; f < faces_around[v].size(); ++f) {
+      const Triangle& t = faces_around[v][f];
+      if (numeric::is_degenerate(q[t[0]], q[t[1]], q[t[2]]) || (was_upright[f] && !upright(t, q))) ok = false;
     }
-    return true;
+    q[v] = position;
+    c[v] = correspondence;
+    return ok;
   };
 
-  std::vector<VertexIndex> c(n, 0);
   for (std::size_t v = 0; v < n; ++v) {
+    if (fixed[v]) {
+      c[v] = input_index[v];
+      continue;
+    }
     double best_d2 = std::numeric_limits<double>::infinity();
+    VertexIndex nearest = 0;
     for (std::size_t j = 0; j < in.size(); ++j) {
       const double d2 = squared_norm(in[j] - mesh.positions[v]);
       if (!star[j].empty() && d2 < best_d2) {
-        c[v] = static_cast<VertexIndex>(j);
+        nearest = static_cast<VertexIndex>(j);
         best_d2 = d2;
       }
     }
+    Landing best = land(mesh.positions[v], nearest);
+    for (const VertexIndex k : input_ring[nearest]) {
+      const Landing candidate = land(mesh.positions[v], k);
+      if (candidate.d2 < best.d2) best = candidate;
+    }
+    c[v] = best.corner;
   }
-  Recomputed out{mesh.positions, 0};
+  Recomputed out{mesh.positions, 0, {}};
+  out.reversed.push_back(count_reversed(out.positions));
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     const std::vector<Vec3> p = out.positions;
-    std::vector<Vec3> proposed(n);
-    std::vector<VertexIndex> proposed_c(n);
+    std::vector<Landing> proposed(n);
     for (std::size_t v = 0; v < n; ++v) {
       if (fixed[v]) continue;
       Vec3 m{};
       for (const VertexIndex w : ring[v]) m = m + p[w];
       m = m / static_cast<double>(ring[v].size());
-      proposed[v] = project(p[v] + options.speed * (m - p[v]), c[v]);
-      proposed_c[v] = correspondence_of(proposed[v], c[v]);
+      const Vec3 d = m - p[v];
+      const Vec3& normal_v = normal[c[v]];
+      proposed[v] = land(p[v] + options.speed * (d - dot(d, normal_v) * normal_v), c[v]);
     }
     std::vector<Vec3>& q = out.positions;
     for (std::size_t v = 0; v < n; ++v) {
       if (fixed[v]) continue;
-      if (safe(v, proposed[v], q)) {
-        q[v] = proposed[v];
-        c[v] = proposed_c[v];
+      if (safe(v, proposed[v].point, proposed[v].corner, q)) {
+        q[v] = proposed[v].point;
+        c[v] = proposed[v].corner;
         continue;
       }
-      const Vec3 fallback = project(q[v], c[v]);
-      if (safe(v, fallback, q)) {
-        q[v] = fallback;
-        c[v] = correspondence_of(fallback, c[v]);
+      const Landing fallback = land(q[v], c[v]);
+      if (safe(v, fallback.point, fallback.corner, q)) {
+        q[v] = fallback.point;
+        c[v] = fallback.corner;
       } else {
         ++out.rejected_moves;
       }
     }
+    out.reversed.push_back(count_reversed(out.positions));
   }
   return out;
 }
 
-//! What the fold guard promises for each single move (ALGORITHM.md 5.6), seen from outside: `from` and
-//! `to` are the positions after k and k + 1 iterations. Vertices are accepted in ascending index, so in
-//! between, face (a, b, c) passed through the states where its corners below some index had moved; every
-//! state a move produced is not degenerate and faces the way the state before it did.
+//! What the guard promises for each single move (ALGORITHM.md 5.6), seen from outside: `from` and `to`
+//! are the positions after k and k + 1 iterations. Vertices are accepted in ascending index, so in
+//! between, face (a, b, c) passed through the states where its corners below some index had moved; no
+//! state a move produced is degenerate.
 void check_single_moves(const std::vector<Vec3>& from, const std::vector<Vec3>& to, const std::vector<Triangle>& faces) {
   for (const Triangle& t : faces) {
     Triangle order = t;
@@ -230,10 +267,8 @@ void check_single_moves(const std::vector<Vec3>& from, const std::vector<Vec3>& 
     for (const VertexIndex moved : order) {
       const std::size_t k = static_cast<std::size_t>(std::find(t.begin(), t.end(), moved) - t.begin());
       if (to[moved] == from[moved]) continue;
-      const Vec3 n_before = numeric::area_vector(state[0], state[1], state[2]);
       state[k] = to[moved];
       RC_ASSERT(!numeric::is_degenerate(state[0], state[1], state[2]));
-      RC_ASSERT(dot(numeric::area_vector(state[0], state[1], state[2]), n_before) > 0.0);
     }
   }
 }
@@ -280,19 +315,23 @@ EnhanceResult check_pipeline(const TriangleSoup& input) {
   RC_ASSERT(previous == after.positions);
 
   std::vector<bool> fixed(live.size());
+  std::vector<VertexIndex> input_index(live.size());
   for (std::size_t k = 0; k < live.size(); ++k) {
-    const std::size_t original = static_cast<std::size_t>(live[k].idx());
-    fixed[k] = original < feature.size() && feature[original];
+    input_index[k] = static_cast<VertexIndex>(live[k].idx());
+    fixed[k] = input_index[k] < feature.size() && feature[input_index[k]];
   }
-  const Recomputed recomputed = enhance_by_the_formulas(before, fixed, input, {});
+  const Recomputed recomputed = enhance_by_the_formulas(before, fixed, input, input_index, {});
   RC_ASSERT(recomputed.positions == after.positions);
   RC_ASSERT(recomputed.rejected_moves == result.rejected_moves);
+  // 5.6: no iteration adds a reversed face.
+  RC_ASSERT(std::is_sorted(recomputed.reversed.rbegin(), recomputed.reversed.rend()));
+  RC_CLASSIFY(recomputed.reversed.back() < recomputed.reversed.front(), "reversed faces repaired");
   return result;
 }
 
-// Without the fold guard (measured by disabling it), about one pipeline run in two hundred ended with a
-// zero-area face (validate fails), one in twenty with a degenerate one, and almost every run had a move
-// that turned a face over; these three properties run 300 cases between them, enough to see all three.
+// Without the degeneracy test (measured by disabling the earlier fold guard, which had the same one),
+// about one pipeline run in two hundred ended with a zero-area face (validate fails) and one in twenty
+// with a degenerate one; these three properties run 300 cases between them, enough to see both.
 RC_GTEST_PROP(Enhance, WholePipelineOnClosedMeshesStaysValid, ()) {
   const EnhanceResult result = check_pipeline(*rc::gen::resize(25, verify::closed_mesh()));
   RC_CLASSIFY(result.rejected_moves > 0, "guard refused a move");
@@ -342,11 +381,12 @@ RC_GTEST_PROP(Enhance, ResultDependsOnVertexIndicesAndPositionsOnly, ()) {
 //   z = 0      C   B        (towards D)  u_d
 //
 // Every relaxed cap vertex stays in A's vertex region (outside A, where the closest point of every star
-// triangle is A itself), so all three propose exactly A. Accepting in ascending index, the first cap
-// vertex goes to A; each of the other two would then share a face with it at A (zero area), and its
-// fallback, the projection of where it is, is A again: both are refused. Without the guard all three
-// meet at A and the cap has zero area. With rigidity -1.5 no vertex is a feature (a dot product of unit
-// normals is never below -1).
+// triangle is A itself), so all three propose exactly A, and the projection of where each is is A too.
+// Accepting in ascending index, one cap vertex goes to A (not always the lowest: its faces with the base,
+// such as A, C, u_c once u_b is at A, stand nearly upright, so the orientation rule may refuse the move);
+// each of the others would then share a face with it at A (zero area): both are refused. Without the
+// degeneracy test all three meet at A and the cap has zero area. With rigidity -1.5 no vertex is a feature
+// (a dot product of unit normals is never below -1).
 TEST(Enhance, GuardRefusesTheSecondVertexProjectedOntoACorner) {
   TriangleSoup input;
   input.positions = {{0, 0, 4}, {2, 0, 0}, {-1, 2, 0}, {-1, -2, 0}};
@@ -357,7 +397,7 @@ TEST(Enhance, GuardRefusesTheSecondVertexProjectedOntoACorner) {
   EnhanceOptions options;
   options.rigidity = -1.5;
   options.iterations = 1;
-  // Each labelling gives the lowest cap index to another cap vertex, and that one is the one to reach A.
+  // Each labelling gives the lowest cap index to another cap vertex.
   for (VertexIndex first = 0; first < 3; ++first) {
     const auto u = [first](VertexIndex k) { return static_cast<VertexIndex>(3 + (k + 3 - first) % 3); };
     TriangleSoup shape;
@@ -374,10 +414,15 @@ TEST(Enhance, GuardRefusesTheSecondVertexProjectedOntoACorner) {
     EXPECT_EQ(result.rejected_moves, 2U);
     const TriangleSoup after = to_soup(mesh);
     EXPECT_TRUE(validate(after).valid);
-    EXPECT_EQ(after.positions[3], apex);
-    EXPECT_EQ(after.positions[4], shape.positions[4]);
-    EXPECT_EQ(after.positions[5], shape.positions[5]);
-    EXPECT_EQ(after.positions[u(first)], apex) << "cap vertex " << first << " has the lowest index";
+    std::size_t at_apex = 0;
+    for (VertexIndex k = 3; k < 6; ++k) {
+      if (after.positions[k] == apex) {
+        ++at_apex;
+      } else {
+        EXPECT_EQ(after.positions[k], shape.positions[k]) << "cap vertex " << k << ", labelling " << first;
+      }
+    }
+    EXPECT_EQ(at_apex, 1U) << "labelling " << first;
 
     Mesh longer = to_openmesh(shape);
     const EnhanceResult longer_result = enhance(longer, input, {.speed = 0.1, .iterations = 10, .rigidity = -1.5});
@@ -389,6 +434,53 @@ TEST(Enhance, GuardRefusesTheSecondVertexProjectedOntoACorner) {
                                           longer_after.positions[t[2]]));
     }
   }
+}
+
+// The input is the icosahedron; the mesh is the same icosahedron with vertex 0 moved onto the centre of a
+// face (w, x, y) of its neighbour w that 0 is not a corner of, so that 0 has crossed over w and some faces
+// around it face into the solid:
+//
+//        x                 x
+//       / \               / \      before: 0 below the edge w-y
+//      w---y      ->     w-0-y     after: 0 on face w, x, y, its faces with w stretched back over w
+//      |  /              |  /
+//      0                 .
+//
+// A face of this convex, origin-centred solid faces out exactly when dot(area vector, centroid) > 0.
+// The guard lets a move turn a reversed face upright (the earlier fold guard refused any move that turned
+// a face over), so the relaxation untangles the fold, and it keeps upright faces upright afterwards.
+TEST(Enhance, RepairsFacesFoldedIntoTheSurface) {
+  const TriangleSoup input = verify::icosahedron();
+  const auto facing_in = [](const TriangleSoup& soup) {
+    std::size_t count = 0;
+    for (const Triangle& t : soup.triangles) {
+      const std::array<Vec3, 3> p{soup.positions[t[0]], soup.positions[t[1]], soup.positions[t[2]]};
+      if (!(dot(numeric::area_vector(p[0], p[1], p[2]), (p[0] + p[1]) + p[2]) > 0.0)) ++count;
+    }
+    return count;
+  };
+  const auto has = [](const Triangle& t, VertexIndex v) { return std::find(t.begin(), t.end(), v) != t.end(); };
+  std::set<VertexIndex> ring;
+  for (const Triangle& t : input.triangles) {
+    if (has(t, 0)) ring.insert(t.begin(), t.end());
+  }
+  ring.erase(0);
+  const VertexIndex w = *ring.begin();
+  const auto beyond = std::find_if(input.triangles.begin(), input.triangles.end(),
+                                   [&](const Triangle& t) { return has(t, w) && !has(t, 0); });
+  ASSERT_NE(beyond, input.triangles.end());
+  TriangleSoup folded = input;
+  folded.positions[0] = ((input.positions[(*beyond)[0]] + input.positions[(*beyond)[1]]) + input.positions[(*beyond)[2]]) / 3.0;
+  ASSERT_TRUE(validate(folded).valid);
+  ASSERT_GT(facing_in(folded), 0U);
+
+  Mesh mesh = to_openmesh(folded);
+  const EnhanceResult result = enhance(mesh, input, {.speed = 1.0, .iterations = 5, .rigidity = -1.5});
+  const TriangleSoup after = to_soup(mesh);
+  EXPECT_EQ(result.fixed_vertices, 0U);
+  EXPECT_TRUE(validate(after).valid);
+  EXPECT_EQ(facing_in(after), 0U);
+  for (const Vec3& p : after.positions) EXPECT_LE(distance_to_surface(p, input), 1e-12);
 }
 
 TEST(Enhance, UnreferencedInputVertexIsNeverACorrespondence) {
