@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -36,7 +37,14 @@ struct Evaluation {
   bool allowed = false;
   double cost = 0.0;
   Placement placement{};
+  Placement projected{};  // placement() before rule 5's fallback: what the queue keeps for the edge
 };
+
+// Whether evaluate may take an edge's projected placement from the queue. The queue's copy stays exact
+// while the edge is queued: only a collapse changes a position, quadric or correspondence, and it first
+// dequeues every edge of both endpoints; a flip keeps them all but gives its edge index new endpoints,
+// which the key's endpoints reveal.
+enum class Reuse : bool { kNo, kQueued };
 
 class Decimator {
  public:
@@ -54,12 +62,15 @@ class Decimator {
       correspondence_[v] = surface_.nearest_star_vertex(position(v));
     }
     std::vector<std::pair<Index, EdgeKey>> allowed;
+    std::vector<Placement> projected;
     for (Index e = 0; e < mesh_.edge_slots(); ++e) {
       if (!mesh_.edge_live(e)) continue;
-      const Evaluation evaluation = evaluate(e);
-      if (evaluation.allowed) allowed.emplace_back(e, key(e, evaluation));
+      const Evaluation evaluation = evaluate(e, Reuse::kNo);
+      if (!evaluation.allowed) continue;
+      allowed.emplace_back(e, key(e, evaluation));
+      projected.push_back(evaluation.projected);
     }
-    queue_.assign(std::move(allowed));
+    queue_.assign(std::move(allowed), std::move(projected));
   }
 
   DecimateResult run() {
@@ -182,19 +193,25 @@ class Decimator {
         const Index y = ring->vertex[k + 1 == ring->size ? 0 : k + 1];
         if (x == other || y == other) continue;
         const std::array<Index, 3> c = canonical(centre, x, y);
-        std::array<Vec3, 3> before{};
-        std::array<Vec3, 3> after{};
-        for (std::size_t i = 0; i < 3; ++i) {
-          before[i] = position(c[i]);
-          after[i] = c[i] == centre ? p : before[i];
-        }
-        const Vec3 n0 = numeric::area_vector(before[0], before[1], before[2]);
-        const Vec3 n1 = numeric::area_vector(after[0], after[1], after[2]);
-        if (!(dot(n0, n1) > 0.0)) return false;
-        if (numeric::is_degenerate(after[0], after[1], after[2])) return false;
+        const Vec3& before0 = position(c[0]);
+        const Vec3& before1 = position(c[1]);
+        const Vec3& before2 = position(c[2]);
+        const Vec3& after0 = c[0] == centre ? p : before0;
+        const Vec3& after1 = c[1] == centre ? p : before1;
+        const Vec3& after2 = c[2] == centre ? p : before2;
+        const Vec3 n1 = numeric::area_vector(after0, after1, after2);
+        if (!(dot(numeric::area_vector(before0, before1, before2), n1) > 0.0)) return false;
+        if (degenerate(n1, after0, after1, after2)) return false;
       }
     }
     return true;
+  }
+
+  // numeric::is_degenerate(p0, p1, p2) for a face whose area vector n is already at hand: the same
+  // arithmetic without computing n twice.
+  static bool degenerate(const Vec3& n, const Vec3& p0, const Vec3& p1, const Vec3& p2) {
+    const double l = std::max({squared_norm(p1 - p0), squared_norm(p2 - p1), squared_norm(p0 - p2)});
+    return squared_norm(n) <= numeric::kDegenerateSine * numeric::kDegenerateSine * l * l;
   }
 
   static Index common_neighbours(const Ring& ring_a, const Ring& ring_b) {
@@ -212,7 +229,13 @@ class Decimator {
     return error <= options_.slide_tolerance * squared_norm(position(b) - position(a));
   }
 
-  Evaluation evaluate(Index e) {
+  const Placement* queued_placement(Index e, Index a, Index b) const {
+    if (!queue_.contains(e)) return nullptr;
+    const EdgeKey& queued = queue_.key(e);
+    return queued.a == a && queued.b == b ? &queue_.value(e) : nullptr;
+  }
+
+  Evaluation evaluate(Index e, Reuse reuse = Reuse::kQueued) {
     Evaluation result;
     const Index h = ascending(e);
     const Index a = mesh_.tail(h);
@@ -225,7 +248,9 @@ class Decimator {
     if (common_neighbours(ring_a, ring_b) != 2) return result;
     const Quadric q = quadrics_[a] + quadrics_[b];
     if (pinned(a) && pinned(b) && !slides(a, b, q)) return result;
-    result.placement = placement(a, b, q);
+    const Placement* queued = reuse == Reuse::kQueued ? queued_placement(e, a, b) : nullptr;
+    result.projected = queued != nullptr ? *queued : placement(a, b, q);
+    result.placement = result.projected;
     if (!geometry_ok(a, ring_a, b, ring_b, result.placement.position)) {
       if (pinned(a) || pinned(b)) return result;
       const Placement at_a{position(a), correspondence_[a], false};
@@ -245,7 +270,7 @@ class Decimator {
 
   void store(Index e, const Evaluation& evaluation) {
     if (evaluation.allowed) {
-      queue_.set(e, key(e, evaluation));
+      queue_.set(e, key(e, evaluation), evaluation.projected);
     } else {
       queue_.erase(e);
     }
@@ -451,6 +476,11 @@ class Decimator {
     return flipped;
   }
 
+  static bool same_bits(const Placement& l, const Placement& r) {
+    return std::memcmp(&l.position, &r.position, sizeof(Vec3)) == 0 && l.correspondence == r.correspondence &&
+           l.keeps_b == r.keeps_b;
+  }
+
   void check(const char* after) {
     const std::string where = std::string("decimate: after a ") + after + ": ";
     if (const std::string problem = mesh_.validate(); !problem.empty()) throw std::logic_error(where + problem);
@@ -463,9 +493,10 @@ class Decimator {
     }
     for (Index e = 0; e < mesh_.edge_slots(); ++e) {
       if (!mesh_.edge_live(e)) continue;
-      const Evaluation fresh = evaluate(e);
+      const Evaluation fresh = evaluate(e, Reuse::kNo);
       const bool queued = queue_.contains(e);
-      if (fresh.allowed != queued || (queued && fresh.cost != queue_.key(e).cost)) {
+      if (fresh.allowed != queued || (queued && (fresh.cost != queue_.key(e).cost ||
+                                                 !same_bits(fresh.projected, queue_.value(e))))) {
         throw std::logic_error(where + "stale cache for edge " + std::to_string(e));
       }
     }
@@ -477,7 +508,7 @@ class Decimator {
   std::vector<Quadric> quadrics_;
   std::vector<VertexIndex> correspondence_;
   std::vector<std::uint8_t> valence_;  // 5..7 throughout, 8 at most for a moment
-  EdgeQueue queue_;
+  EdgeQueue<Placement> queue_;
   std::vector<Index> region_mark_;  // per vertex: region_stamp_ when in region_
   Index region_stamp_ = 0;
   std::vector<Index> region_;

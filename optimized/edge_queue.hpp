@@ -2,7 +2,9 @@
 //! The decimation's priority queue: an indexed binary min-heap of edges keyed by (cost, a, b), with the
 //! key stored in the heap entry (no pointer chase per comparison) and each edge's heap position kept, so
 //! that an edge's key can be replaced or removed in O(log E). The pop order is the key order, which is
-//! what makes it interchangeable with the reference's std::set of keys.
+//! what makes it interchangeable with the reference's std::set of keys. Each queued edge also carries a
+//! Value, kept in a slot pool so that sifting moves only the small heap entries; memory is O(queued
+//! edges), not O(E).
 
 #include <cstdint>
 #include <tuple>
@@ -23,6 +25,7 @@ struct EdgeKey {
   }
 };
 
+template <class Value>
 class EdgeQueue {
  public:
   explicit EdgeQueue(Index edge_slots) : position_(edge_slots, kAbsent) {}
@@ -30,15 +33,18 @@ class EdgeQueue {
   bool empty() const { return heap_.empty(); }
   bool contains(Index e) const { return position_[e] != kAbsent; }
   const EdgeKey& key(Index e) const { return heap_[position_[e]].key; }
+  //! The value stored with e. Precondition: contains(e).
+  const Value& value(Index e) const { return values_[heap_[position_[e]].slot]; }
   //! The edge with the smallest key. Precondition: !empty().
   Index top() const { return heap_.front().edge; }
 
-  //! Inserts e or replaces its key. O(log E).
-  void set(Index e, const EdgeKey& key) {
+  //! Inserts e or replaces its key and value. O(log E).
+  void set(Index e, const EdgeKey& key, const Value& value) {
     if (contains(e)) {
       const Index at = position_[e];
       const bool smaller = key < heap_[at].key;
       heap_[at].key = key;
+      values_[heap_[at].slot] = value;
       if (smaller) {
         sift_up(at);
       } else {
@@ -46,7 +52,7 @@ class EdgeQueue {
       }
       return;
     }
-    heap_.push_back({key, e});
+    heap_.push_back({key, e, take_slot(value)});
     position_[e] = static_cast<Index>(heap_.size() - 1);
     sift_up(position_[e]);
   }
@@ -56,6 +62,7 @@ class EdgeQueue {
     if (!contains(e)) return;
     const Index at = position_[e];
     position_[e] = kAbsent;
+    free_slots_.push_back(heap_[at].slot);
     if (at + 1 == heap_.size()) {
       heap_.pop_back();
       return;
@@ -70,12 +77,17 @@ class EdgeQueue {
     }
   }
 
-  //! Replaces the whole content by `entries` (edge, key), each edge at most once. O(E).
-  void assign(std::vector<std::pair<Index, EdgeKey>> entries) {
+  //! Replaces the whole content by `entries` (edge, key), each edge at most once, with values[i] stored
+  //! for entries[i]. O(E).
+  void assign(std::vector<std::pair<Index, EdgeKey>> entries, std::vector<Value> values) {
     for (const Entry& entry : heap_) position_[entry.edge] = kAbsent;
     heap_.clear();
+    free_slots_.clear();
+    values_ = std::move(values);
     heap_.reserve(entries.size());
-    for (const auto& [e, key] : entries) heap_.push_back({key, e});
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      heap_.push_back({entries[i].second, entries[i].first, static_cast<Index>(i)});
+    }
     entries = {};
     for (std::size_t i = 0; i < heap_.size(); ++i) position_[heap_[i].edge] = static_cast<Index>(i);
     for (std::size_t i = heap_.size() / 2; i-- > 0;) sift_down(static_cast<Index>(i));
@@ -85,8 +97,20 @@ class EdgeQueue {
   struct Entry {
     EdgeKey key;
     Index edge = 0;
+    Index slot = 0;  // into values_; fills what would be padding
   };
   static constexpr Index kAbsent = kInvalid;
+
+  Index take_slot(const Value& value) {
+    if (free_slots_.empty()) {
+      values_.push_back(value);
+      return static_cast<Index>(values_.size() - 1);
+    }
+    const Index slot = free_slots_.back();
+    free_slots_.pop_back();
+    values_[slot] = value;
+    return slot;
+  }
 
   void place(Index at, const Entry& entry) {
     heap_[at] = entry;
@@ -120,6 +144,8 @@ class EdgeQueue {
 
   std::vector<Entry> heap_;
   std::vector<Index> position_;
+  std::vector<Value> values_;
+  std::vector<Index> free_slots_;
 };
 
 }  // namespace mesh567::optimized

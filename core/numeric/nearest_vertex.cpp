@@ -43,15 +43,18 @@ std::uint64_t NearestVertexGrid::key(const Cell& c) {
 
 VertexIndex NearestVertexGrid::nearest(const Vec3& query) const {
   const Cell centre = cell_of(query);
+  const std::int64_t last = cells_per_axis_ - 1;
   VertexIndex best = std::numeric_limits<VertexIndex>::max();
   double best_distance2 = std::numeric_limits<double>::infinity();
-  const auto visit = [&](const Cell& c) {
-    for (std::size_t i = 0; i < 3; ++i) {
-      if (c[i] < 0 || c[i] >= cells_per_axis_) return;
-    }
-    const std::uint64_t k = key(c);
-    auto it = std::lower_bound(sorted_.begin(), sorted_.end(), std::pair<std::uint64_t, VertexIndex>{k, 0});
-    for (; it != sorted_.end() && it->first == k; ++it) {
+  // Cells (x, y, z_lo..z_hi) have consecutive keys, so one search finds the whole column run.
+  const auto visit_column = [&](std::int64_t x, std::int64_t y, std::int64_t z_lo, std::int64_t z_hi) {
+    if (x < 0 || x > last || y < 0 || y > last) return;
+    z_lo = std::max<std::int64_t>(z_lo, 0);
+    z_hi = std::min(z_hi, last);
+    if (z_lo > z_hi) return;
+    const std::uint64_t end = key({x, y, z_hi});
+    auto it = std::lower_bound(sorted_.begin(), sorted_.end(), std::pair<std::uint64_t, VertexIndex>{key({x, y, z_lo}), 0});
+    for (; it != sorted_.end() && it->first <= end; ++it) {
       const double distance2 = squared_norm(points_[it->second] - query);
       if (distance2 < best_distance2 || (distance2 == best_distance2 && it->second < best)) {
         best = it->second;
@@ -59,21 +62,36 @@ VertexIndex NearestVertexGrid::nearest(const Vec3& query) const {
       }
     }
   };
+  const double coordinates[3] = {query.x, query.y, query.z};
+  const double origins[3] = {origin_.x, origin_.y, origin_.z};
   for (std::int64_t ring = 0;; ++ring) {
     for (std::int64_t dx = -ring; dx <= ring; ++dx) {
       for (std::int64_t dy = -ring; dy <= ring; ++dy) {
-        const bool on_shell = std::abs(dx) == ring || std::abs(dy) == ring;
-        // Inside the shell only the two z faces belong to this ring.
-        for (std::int64_t dz = -ring; dz <= ring; dz += (on_shell || ring == 0) ? 1 : 2 * ring) {
-          visit({centre[0] + dx, centre[1] + dy, centre[2] + dz});
+        const std::int64_t x = centre[0] + dx;
+        const std::int64_t y = centre[1] + dy;
+        if (std::abs(dx) == ring || std::abs(dy) == ring) {
+          visit_column(x, y, centre[2] - ring, centre[2] + ring);
+        } else {  // inside the shell only the two z faces belong to this ring
+          visit_column(x, y, centre[2] - ring, centre[2] - ring);
+          visit_column(x, y, centre[2] + ring, centre[2] + ring);
         }
       }
     }
-    // The query lies in (or is clamped towards) the centre cell, so every point in a cell beyond this
-    // ring is at least ring cell widths away; the small margin absorbs rounding in cell_of.
-    const double reach = (static_cast<double>(ring) - 1e-6) * cell_size_;
-    if (ring > 0 && best_distance2 < reach * reach) return best;
-    if (ring >= cells_per_axis_) return best;
+    // Every unvisited point lies in a cell beyond one of the faces of the visited block of cells that
+    // has cells behind it, so it is at least that face's distance from the query; the small margin
+    // absorbs rounding in cell_of.
+    double reach = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (centre[i] - ring > 0) {
+        reach = std::min(reach, coordinates[i] - (origins[i] + static_cast<double>(centre[i] - ring) * cell_size_));
+      }
+      if (centre[i] + ring < last) {
+        reach = std::min(reach, (origins[i] + static_cast<double>(centre[i] + ring + 1) * cell_size_) - coordinates[i]);
+      }
+    }
+    if (reach == std::numeric_limits<double>::infinity()) return best;
+    reach -= 1e-6 * cell_size_;
+    if (reach > 0.0 && best_distance2 < reach * reach) return best;
   }
 }
 

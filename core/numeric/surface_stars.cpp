@@ -68,8 +68,13 @@ std::span<const VertexIndex> SurfaceStars::neighbours(VertexIndex j) const {
 }
 
 SurfaceStars::Projection SurfaceStars::project(const Vec3& q, VertexIndex j) const {
+  return project_avoiding(q, j, std::numeric_limits<VertexIndex>::max());
+}
+
+SurfaceStars::Projection SurfaceStars::project_avoiding(const Vec3& q, VertexIndex j, VertexIndex avoided) const {
   Projection best{Vec3{}, std::numeric_limits<double>::infinity()};
   for (const Triangle& t : triangles(j)) {
+    if (t[0] == avoided || t[1] == avoided || t[2] == avoided) continue;
     const Vec3 point = closest_point_on_triangle(q, positions_[t[0]], positions_[t[1]], positions_[t[2]]);
     const double distance2 = squared_norm(q - point);
     if (distance2 < best.distance2) best = {point, distance2};
@@ -93,7 +98,9 @@ SurfaceStars::Landing SurfaceStars::land(const Vec3& q, VertexIndex ca, VertexIn
     return {p, nearest_in_star(ca, p).vertex};
   }
   const Projection from_a = project(q, ca);
-  const Projection from_b = project(q, cb);
+  // A triangle of both stars is at least from_a.distance2 away, so it cannot give the strictly nearer
+  // point that B needs to win; skipping it changes neither the winner nor its point.
+  const Projection from_b = project_avoiding(q, cb, ca);
   const Vec3 p = from_b.distance2 < from_a.distance2 ? from_b.point : from_a.point;
   const Nearest near_a = nearest_in_star(ca, p);
   const Nearest near_b = nearest_in_star(cb, p);

@@ -54,6 +54,9 @@ class SurfaceStars {
   VertexIndex nearest_star_vertex(const Vec3& q) const;
 
  private:
+  //! project over those of j's triangles that do not have `avoided` as a corner.
+  Projection project_avoiding(const Vec3& q, VertexIndex j, VertexIndex avoided) const;
+
   std::vector<Vec3> positions_;
   std::vector<std::size_t> triangle_offset_;
   std::vector<Triangle> triangles_;
