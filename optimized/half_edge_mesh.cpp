@@ -89,6 +89,19 @@ HalfEdgeMesh HalfEdgeMesh::from_soup(const TriangleSoup& soup) {
 
 HalfEdgeMesh HalfEdgeMesh::assemble(std::vector<Vec3> positions, IndexArray he_next, IndexArray he_vertex,
                                     IndexArray he_face, IndexArray v_halfedge, IndexArray f_halfedge) {
+  const auto live_vertices = static_cast<Index>(
+      std::count_if(v_halfedge.begin(), v_halfedge.end(), [](Index h) { return h != kInvalid; }));
+  const auto live_faces = static_cast<Index>(
+      std::count_if(f_halfedge.begin(), f_halfedge.end(), [](Index h) { return h != kInvalid; }));
+  Index live_edges = 0;
+  for (std::size_t h = 0; h < he_face.size(); h += 2) live_edges += he_face[h] != kInvalid ? 1U : 0U;
+  return assemble(std::move(positions), std::move(he_next), std::move(he_vertex), std::move(he_face),
+                  std::move(v_halfedge), std::move(f_halfedge), live_vertices, live_edges, live_faces);
+}
+
+HalfEdgeMesh HalfEdgeMesh::assemble(std::vector<Vec3> positions, IndexArray he_next, IndexArray he_vertex,
+                                    IndexArray he_face, IndexArray v_halfedge, IndexArray f_halfedge,
+                                    Index live_vertices, Index live_edges, Index live_faces) {
   HalfEdgeMesh mesh;
   mesh.positions_ = std::move(positions);
   mesh.he_next_ = std::move(he_next);
@@ -96,13 +109,9 @@ HalfEdgeMesh HalfEdgeMesh::assemble(std::vector<Vec3> positions, IndexArray he_n
   mesh.he_face_ = std::move(he_face);
   mesh.v_halfedge_ = std::move(v_halfedge);
   mesh.f_halfedge_ = std::move(f_halfedge);
-  mesh.live_vertices_ = static_cast<Index>(
-      std::count_if(mesh.v_halfedge_.begin(), mesh.v_halfedge_.end(), [](Index h) { return h != kInvalid; }));
-  mesh.live_faces_ = static_cast<Index>(
-      std::count_if(mesh.f_halfedge_.begin(), mesh.f_halfedge_.end(), [](Index h) { return h != kInvalid; }));
-  Index edges = 0;
-  for (Index e = 0; e < mesh.edge_slots(); ++e) edges += mesh.edge_live(e) ? 1U : 0U;
-  mesh.live_edges_ = edges;
+  mesh.live_vertices_ = live_vertices;
+  mesh.live_edges_ = live_edges;
+  mesh.live_faces_ = live_faces;
   mesh.check_after_mutation("assemble");
   return mesh;
 }
@@ -344,12 +353,13 @@ Index HalfEdgeMesh::split_vertex(Index first, Index last) {
   const Vec3 at = positions_[p];  // a copy: add_vertex may reallocate
   const Index u = add_vertex(at);
 
-  // The spokes g_j = p -> A_j, j = 0 .. m, bounding the faces (p, A_j, A_j+1) that move to u.
-  std::vector<Index> spokes;
-  for (Index g = first; g != last; g = rotate(g)) spokes.push_back(g);
-  spokes.push_back(last);
-  const auto m = static_cast<Index>(spokes.size() - 1);
-  for (Index j = 1; j < m; ++j) he_vertex_[spokes[j] ^ 1U] = u;
+  // The spokes g_j = p -> A_j, j = 0 .. m, bound the faces (p, A_j, A_j+1) that move to u; the inner
+  // ones now leave u. (Walking them reads only next, which this does not change.)
+  Index before_last = first;  // g_m-1
+  for (Index g = rotate(first); g != last; g = rotate(g)) {
+    he_vertex_[g ^ 1U] = u;
+    before_last = g;
+  }
 
   const Index e0 = new_edge();  // u - A_0
   const Index em = new_edge();  // u - A_m
@@ -357,29 +367,29 @@ Index HalfEdgeMesh::split_vertex(Index first, Index last) {
   const Index n0 = 2 * e0;      // u -> A_0
   const Index nm = 2 * em;      // u -> A_m
   const Index np = 2 * ep;      // p -> u
-  he_vertex_[n0] = tip(spokes[0]);
+  he_vertex_[n0] = tip(first);
   he_vertex_[n0 + 1] = u;
-  he_vertex_[nm] = tip(spokes[m]);
+  he_vertex_[nm] = tip(last);
   he_vertex_[nm + 1] = u;
   he_vertex_[np] = u;
   he_vertex_[np + 1] = p;
 
-  const Index f0 = face(spokes[0]);
-  const Index l0 = next(spokes[0]);
+  const Index f0 = face(first);
+  const Index l0 = next(first);
   he_next_[n0] = l0;
-  he_next_[prev(spokes[0])] = n0;  // A_1 -> u closes (u, A_0, A_1)
+  he_next_[prev(first)] = n0;  // A_1 -> u closes (u, A_0, A_1)
   he_face_[n0] = f0;
   f_halfedge_[f0] = l0;
 
-  const Index flast = face(spokes[m - 1]);
-  const Index llast = next(spokes[m - 1]);  // A_m-1 -> A_m
+  const Index flast = face(before_last);
+  const Index llast = next(before_last);  // A_m-1 -> A_m
   const Index back = next(llast);           // A_m -> p, moves to (p, u, A_m)
   he_next_[llast] = nm + 1;
-  he_next_[nm + 1] = spokes[m - 1];
+  he_next_[nm + 1] = before_last;
   he_face_[nm + 1] = flast;
   f_halfedge_[flast] = llast;
 
-  const Index g0 = spokes[0];
+  const Index g0 = first;
   const Index fp0 = new_face();
   he_next_[g0] = n0 + 1;
   he_next_[n0 + 1] = np + 1;

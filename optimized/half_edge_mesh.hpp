@@ -151,6 +151,10 @@ class HalfEdgeMesh {
   //! validate() when `assemble` returns.
   static HalfEdgeMesh assemble(std::vector<Vec3> positions, IndexArray he_next, IndexArray he_vertex,
                                IndexArray he_face, IndexArray v_halfedge, IndexArray f_halfedge);
+  //! The same, for a caller that knows the live counts (no pass over the arrays to count them).
+  static HalfEdgeMesh assemble(std::vector<Vec3> positions, IndexArray he_next, IndexArray he_vertex,
+                               IndexArray he_face, IndexArray v_halfedge, IndexArray f_halfedge, Index live_vertices,
+                               Index live_edges, Index live_faces);
 
  private:
   void check_after_mutation(const char* what) const;

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/numeric/flattened_star.hpp"
+#include "optimized/uninitialized_allocator.hpp"
 
 namespace mesh567::optimized {
 namespace {
@@ -46,30 +47,44 @@ void relax(HalfEdgeMesh& mesh, Index pivot, const std::vector<Index>& ring, cons
 }  // namespace
 
 HighValenceResult remove_high_valence(HalfEdgeMesh& mesh, const HighValenceOptions& options) {
+  return remove_high_valence(mesh, mesh.valences(), options);
+}
+
+HighValenceResult remove_high_valence(HalfEdgeMesh& mesh, std::vector<Index> valence,
+                                      const HighValenceOptions& options) {
   if (mesh.live_vertices() != mesh.vertex_slots()) {
     throw std::invalid_argument("remove_high_valence: mesh has deleted vertices");
   }
   if (!(options.alpha > 0.0)) throw std::invalid_argument("remove_high_valence: alpha must be positive");
   HighValenceResult result;
-  // Valences kept up to date through the splits, so the visit does not walk around every vertex.
-  std::vector<Index> valence = mesh.valences();
   // Each split adds a vertex, three edges and two faces; a vertex of valence h needs ceil((h - 7) / 3)
   // splits unless earlier splits raise it (then the arrays just grow). After subdivide_1_to_9, which
   // reserved exactly this, nothing is copied.
   std::size_t splits = 0;
-  for (const Index h : valence) splits += h > 7 ? (h - 5) / 3 : 0;
+  for (const Index h : valence) {
+    if (h > 7) splits += (h - 5) / 3;
+  }
   mesh.reserve_more(splits, 3 * splits, 2 * splits);
-  for (Index p = 0; p < mesh.vertex_slots(); ++p) {
+  // Valences kept up to date through the splits, so the visit does not walk around every vertex.
+  reserve_huge(valence, valence.size() + splits);
+  std::vector<Index> original_ring;
+  // valence has an entry per vertex slot, new vertices included: the visit skips to the next one above 7.
+  const auto next_pivot = [&](std::size_t from) {
+    return static_cast<Index>(
+        std::find_if(valence.begin() + static_cast<std::ptrdiff_t>(from), valence.end(), [](Index d) { return d > 7; }) -
+        valence.begin());
+  };
+  for (Index p = next_pivot(0); p < valence.size(); p = next_pivot(p + 1)) {
     Index ring = valence[p];
-    if (ring <= 7) continue;
     PivotSplit record{p, static_cast<int>(ring), {}};
+    record.new_vertices.reserve((ring - 5) / 3);
     // The first arc starts at the ring's smallest index (§3.3).
     const Index first = mesh.out(p);
     Index start = first;
     for (Index g = mesh.rotate(first); g != first; g = mesh.rotate(g)) {
       if (mesh.tip(g) < mesh.tip(start)) start = g;
     }
-    std::vector<Index> original_ring;
+    original_ring.clear();
     for (Index g = start;;) {
       original_ring.push_back(mesh.tip(g));
       g = mesh.rotate(g);

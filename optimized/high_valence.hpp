@@ -34,4 +34,8 @@ struct HighValenceResult {
 //! (std::invalid_argument otherwise). O(sum of h) topology work plus O(k^2) relaxation per pivot.
 HighValenceResult remove_high_valence(HalfEdgeMesh& mesh, const HighValenceOptions& options = {});
 
+//! The same, for a caller that knows every vertex's valence: `valence` is mesh.valences().
+HighValenceResult remove_high_valence(HalfEdgeMesh& mesh, std::vector<Index> valence,
+                                      const HighValenceOptions& options);
+
 }  // namespace mesh567::optimized

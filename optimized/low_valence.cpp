@@ -21,14 +21,9 @@ std::size_t slot(const Host& host, Index vertex) {
 
 class StarRefiner {
  public:
-  StarRefiner(HalfEdgeMesh& mesh, LowValenceResult& result) : mesh_(mesh), result_(result) {
-    hosts_.resize(mesh_.face_slots());
-    for (Index f = 0; f < mesh_.face_slots(); ++f) {
-      const Index h = mesh_.face_halfedge(f);
-      Host host{mesh_.tail(h), mesh_.tip(h), mesh_.opposite(h)};
-      std::sort(host.begin(), host.end());
-      hosts_[f] = host;
-    }
+  StarRefiner(HalfEdgeMesh& mesh, LowValenceResult& result, std::size_t face_slots)
+      : mesh_(mesh), result_(result), recorded_(face_slots, false) {
+    hosts_.reserve(face_slots);
   }
 
   //! Applies `pattern` at v; returns the link x_0 .. x_n-1, the only old vertices whose valence changes.
@@ -39,7 +34,7 @@ class StarRefiner {
     std::vector<Host> sector_host;
     for (Index g = start; local.size() <= n; g = mesh_.rotate(g)) {
       local.push_back(mesh_.tip(g));
-      sector_host.push_back(hosts_[mesh_.face(g)]);
+      sector_host.push_back(host(mesh_.face(g)));
     }
     for (const PatternPoint& point : pattern.points) local.push_back(add_point(local, sector_host, point));
 
@@ -50,13 +45,24 @@ class StarRefiner {
     }
     const std::vector<Index> faces = mesh_.replace_star(start, triangles_);
     if (hosts_.size() < mesh_.face_slots()) hosts_.resize(mesh_.face_slots());
+    if (recorded_.size() < mesh_.face_slots()) recorded_.resize(mesh_.face_slots(), false);
     for (std::size_t t = 0; t < faces.size(); ++t) {
       hosts_[faces[t]] = sector_host[static_cast<std::size_t>(pattern.triangle_sector[t])];
+      recorded_[faces[t]] = true;
     }
     return {local.begin() + 1, local.begin() + 1 + static_cast<std::ptrdiff_t>(n)};
   }
 
  private:
+  // The host of face slot f (§1.4): recorded for a face a pattern made, else f is an input face, its own.
+  Host host(Index f) const {
+    if (recorded_[f]) return hosts_[f];
+    const Index h = mesh_.face_halfedge(f);
+    Host corners{mesh_.tail(h), mesh_.tip(h), mesh_.opposite(h)};
+    std::sort(corners.begin(), corners.end());
+    return corners;
+  }
+
   // The outgoing half-edge to the vertex the pattern calls x_0 (ALGORITHM.md §1.3).
   Index link_start(Index v, int n) const {
     const Index first = mesh_.out(v);
@@ -97,9 +103,13 @@ class StarRefiner {
     const Host& host = sector_host[s];
     const std::array<Index, 3> corners{local[0], local[1 + s], local[1 + (s + 1) % n]};
     Provenance provenance{host, {}};
+    // Zero terms are skipped: exact, and most are zero (spoke points, input corners).
     for (std::size_t c = 0; c < 3; ++c) {
+      if (point.bary[c].sign() == 0) continue;
       const Weights w = weights_in(host, corners[c]);
-      for (std::size_t k = 0; k < 3; ++k) provenance.bary[k] += point.bary[c] * w[k];
+      for (std::size_t k = 0; k < 3; ++k) {
+        if (w[k].sign() != 0) provenance.bary[k] += point.bary[c] * w[k];
+      }
     }
     // ALGORITHM.md §1.5: input positions weighted in ascending host order, left to right.
     const Vec3 a = mesh_.position(host[0]);
@@ -116,7 +126,10 @@ class StarRefiner {
 
   HalfEdgeMesh& mesh_;
   LowValenceResult& result_;
-  std::vector<Host> hosts_;  // per face slot
+  // Hosts are recorded only for the faces patterns make (a few of the mesh's), so the input faces'
+  // entries are never written or read.
+  UninitializedVector<Host> hosts_;  // per face slot, valid where recorded_
+  std::vector<bool> recorded_;
   std::vector<Triangle> triangles_;
 };
 
@@ -128,13 +141,29 @@ LowValenceResult remove_low_valence(HalfEdgeMesh& mesh) {
   }
   LowValenceResult result;
   result.input_vertices = mesh.vertex_slots();
-  StarRefiner refiner(mesh, result);
   // Valences of the vertices still to visit; a pattern changes only its centre's and link's.
   std::vector<Index> valence = mesh.valences();
+  const Pattern& pattern3 = valence3_pattern();
+  const Pattern& pattern4 = valence4_pattern();
+  // Valences never decrease (§1.3), so at most the vertices of valence 3 or 4 now get a pattern: room
+  // for all of them, so that the arrays are not copied as they grow. A pattern with k new points and t
+  // triangles over a star of n faces adds k vertices, t - n faces and, Euler's formula being kept, k + t - n
+  // edges.
+  std::size_t vertices = 0;
+  std::size_t faces = 0;
+  for (Index i = 0; i < result.input_vertices; ++i) {
+    if (valence[i] != 3 && valence[i] != 4) continue;
+    const Pattern& pattern = valence[i] == 3 ? pattern3 : pattern4;
+    vertices += pattern.points.size();
+    faces += pattern.triangles.size() - static_cast<std::size_t>(pattern.n);
+  }
+  mesh.reserve_more(vertices, vertices + faces, faces);
+  result.provenance.reserve(vertices);
+  StarRefiner refiner(mesh, result, mesh.face_slots() + faces);
   for (Index i = 0; i < result.input_vertices; ++i) {
     if (valence[i] != 3 && valence[i] != 4) continue;
     const bool three = valence[i] == 3;
-    const std::vector<Index> link = refiner.refine(i, three ? valence3_pattern() : valence4_pattern());
+    const std::vector<Index> link = refiner.refine(i, three ? pattern3 : pattern4);
     ++(three ? result.valence3_replaced : result.valence4_replaced);
     for (const Index x : link) {
       if (x < result.input_vertices) valence[x] = mesh.valence(x);

@@ -30,8 +30,8 @@ struct LowValenceResult {
 };
 
 //! Visits vertices 0 .. V-1 in ascending order and refines the star of each one of valence 3 or 4 at its
-//! visit (§1.2-1.6). Precondition: no tombstones (std::invalid_argument otherwise). O(V) plus O(F) for
-//! the face hosts; new faces and edges reuse the slots of the star they replace.
+//! visit (§1.2-1.6). Precondition: no tombstones (std::invalid_argument otherwise). O(V) plus the size of
+//! the patterns; new faces and edges reuse the slots of the star they replace.
 LowValenceResult remove_low_valence(HalfEdgeMesh& mesh);
 
 }  // namespace mesh567::optimized

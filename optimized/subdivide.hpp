@@ -4,6 +4,7 @@
 //! reference::subdivide_1_to_9.
 
 #include <cstddef>
+#include <vector>
 
 #include "optimized/half_edge_mesh.hpp"
 
@@ -29,5 +30,9 @@ struct SubdivideResult {
 //! Tombstones of earlier phases are dropped. Precondition: no deleted vertex (std::invalid_argument).
 //! O(V + F): the orders come from the vertex order and per-vertex sorts of at most valence entries.
 SubdivideResult subdivide_1_to_9(HalfEdgeMesh& mesh, const SubdivideOptions& options = {});
+
+//! The same, for a caller that knows every vertex's valence: `valence` is mesh.valences() on entry and on
+//! return, for the mesh as it is then (the original vertices keep theirs, the new ones have 6, §2.3).
+SubdivideResult subdivide_1_to_9(HalfEdgeMesh& mesh, std::vector<Index>& valence, const SubdivideOptions& options);
 
 }  // namespace mesh567::optimized

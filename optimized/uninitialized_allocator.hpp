@@ -1,14 +1,50 @@
 #pragma once
-//! An allocator whose value-less construct() default-initializes, so that resizing a vector of indices
-//! does not first fill hundreds of megabytes with zeros that the caller overwrites right away (the
-//! 1-to-9 subdivision writes every entry of its new arrays exactly once).
+//! An allocator for the optimized mesh's large flat arrays. Its value-less construct() default-initializes,
+//! so that resizing a vector of indices does not first fill hundreds of megabytes with zeros that the
+//! caller overwrites right away (the 1-to-9 subdivision writes every entry of its new arrays exactly once).
+//! And it asks for huge pages for large blocks (advise_huge_pages).
 
+#include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <new>
 #include <utility>
 #include <vector>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 namespace mesh567::optimized {
+
+//! Blocks at least this large are worth huge pages: they span whole 2 MiB pages.
+inline constexpr std::size_t kHugePageWorthyBytes = std::size_t{4} << 20U;
+
+//! Asks the kernel (Linux transparent huge pages, "madvise" mode) to back the whole 2 MiB pages inside
+//! [data, data + bytes) with huge pages, before they are first touched. Touching fresh memory costs one
+//! page fault per page, and a page fault costs far more than writing 4 KiB (a lot more again under
+//! virtualization): the subdivision's 500 MB of new arrays spent most of their time in the kernel. Only
+//! advice: the contents and every result are the same with or without it, and where it is refused or
+//! unsupported nothing changes.
+inline void advise_huge_pages([[maybe_unused]] const void* data, [[maybe_unused]] std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (bytes < kHugePageWorthyBytes) return;
+  constexpr std::uintptr_t kHugePage = std::uintptr_t{1} << 21U;
+  const auto start = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t begin = (start + kHugePage - 1) & ~(kHugePage - 1);
+  const std::uintptr_t end = (start + bytes) & ~(kHugePage - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // NOLINT: advice only
+#endif
+}
+
+//! v.reserve(capacity), with huge pages for the block when it is new: for a std::vector, whose allocator
+//! cannot ask for them itself, and before anything is written to it.
+template <typename Vector>
+void reserve_huge(Vector& v, std::size_t capacity) {
+  if (capacity <= v.capacity()) return;
+  v.reserve(capacity);
+  advise_huge_pages(v.data() + v.size(), (v.capacity() - v.size()) * sizeof(typename Vector::value_type));
+}
 
 template <typename T>
 class UninitializedAllocator : public std::allocator<T> {
@@ -21,6 +57,12 @@ class UninitializedAllocator : public std::allocator<T> {
   template <typename U>
   UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}  // NOLINT: implicit like std::allocator
 
+  T* allocate(std::size_t n) {
+    T* block = std::allocator<T>::allocate(n);
+    advise_huge_pages(block, n * sizeof(T));
+    return block;
+  }
+
   template <typename U>
   void construct(U* p) noexcept {
     ::new (static_cast<void*>(p)) U;
@@ -31,7 +73,8 @@ class UninitializedAllocator : public std::allocator<T> {
   }
 };
 
-//! A vector whose resize(n) leaves new trivially constructible elements uninitialized.
+//! A vector whose resize(n) leaves new trivially constructible elements uninitialized and whose large
+//! blocks get huge pages.
 template <typename T>
 using UninitializedVector = std::vector<T, UninitializedAllocator<T>>;
 
