@@ -24,6 +24,16 @@ namespace mesh567 {
 //!   void remove_high_valence(Mesh&, const RemeshOptions&);
 //!   DecimateResult decimate(Mesh&, const DecimateOptions&);
 //!   void enhance(Mesh&, const TriangleSoup& input, const RemeshOptions&);
+//! The enhancement options both implementations' EnhanceOptions share, taken from the pipeline's.
+template <class EnhanceOptions>
+EnhanceOptions enhance_options(const RemeshOptions& options) {
+  EnhanceOptions enhancement;
+  enhancement.speed = options.smooth_speed;
+  enhancement.iterations = options.iterations;
+  enhancement.rigidity = options.rigidity;
+  return enhancement;
+}
+
 template <class Phases>
 RemeshResult run_remesh_pipeline(const TriangleSoup& input, const RemeshOptions& options) {
   const ValidationReport report = validate_input(input);

@@ -36,10 +36,7 @@ struct OptimizedPhases {
     return optimized::decimate(mesh, options);
   }
   static void enhance(Mesh& mesh, const TriangleSoup& input, const RemeshOptions& options) {
-    EnhanceOptions enhancement;
-    enhancement.speed = options.smooth_speed;
-    enhancement.iterations = options.iterations;
-    enhancement.rigidity = options.rigidity;
+    EnhanceOptions enhancement = enhance_options<EnhanceOptions>(options);
     enhancement.threads = options.threads;
     optimized::enhance(mesh, input, enhancement);
   }

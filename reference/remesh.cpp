@@ -43,11 +43,7 @@ struct ReferencePhases {
     return reference::decimate(mesh, options);
   }
   static void enhance(Mesh& mesh, const TriangleSoup& input, const RemeshOptions& options) {
-    EnhanceOptions enhancement;
-    enhancement.speed = options.smooth_speed;
-    enhancement.iterations = options.iterations;
-    enhancement.rigidity = options.rigidity;
-    reference::enhance(mesh, input, enhancement);
+    reference::enhance(mesh, input, enhance_options<EnhanceOptions>(options));
   }
 };
 
