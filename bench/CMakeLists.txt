@@ -22,3 +22,13 @@ add_executable(write_input write_input.cpp)
 target_compile_options(write_input PRIVATE ${MESH567_WARNINGS})
 target_link_libraries(write_input PRIVATE mesh567_bench_inputs mesh567_core)
 
+
+# CGAL as a peer and independent measurer for bench/fidelity.py. Compiling CGAL takes a minute, so the
+# target is built only on request (`--target cgal_peer`); without libcgal-dev (.ci/install-bench-deps)
+# it does not exist and fidelity.py leaves CGAL's columns out.
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  add_executable(cgal_peer EXCLUDE_FROM_ALL cgal_peer.cpp)
+  target_compile_options(cgal_peer PRIVATE ${MESH567_WARNINGS})
+  target_link_libraries(cgal_peer PRIVATE CGAL::CGAL)
+endif()
