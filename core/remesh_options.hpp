@@ -8,15 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "core/phases/progress.hpp"
+#include "core/phases/stage.hpp"
 #include "core/triangle_soup.hpp"
 
 namespace mesh567 {
-
-//! The pipeline's phases, in the order they run (ALGORITHM.md numbers them 1 to 5).
-enum class Stage { low_valence, subdivide, high_valence, decimate, enhance };
-
-//! The command-line name of a stage: low, subdivide, high, decimate, enhance.
-const char* stage_name(Stage stage);
 
 struct StageReport {
   std::string name;
@@ -53,6 +49,8 @@ struct RemeshOptions {
   bool check_invariants = false;
   //! Called after each stage, for progress reports on long runs; may be empty.
   std::function<void(const StageReport&)> on_stage;
+  //! Called from within the long stages (decimation, enhancement) as they go; may be empty.
+  ProgressCallback on_progress;
 };
 
 struct RemeshResult {

@@ -1,18 +1,18 @@
 #pragma once
 //! The stage sequence of the whole pipeline (ALGORITHM.md, phases 1 to 5), written once for both
 //! implementations so that they cannot drift apart in what runs, in which order, with which options, and
-//! where `stop_after` ends it. Each implementation supplies its mesh type and phase functions as `Phases`
+//! where `stop_after` ends it. Each implementation names its mesh type and phase functions as `Phases`
 //! (reference/remesh.cpp, optimized/remesh.cpp).
 
 #include <chrono>
-#include <stdexcept>
 #include <string>
 
-#include "core/decimate_options.hpp"
-#include "core/feature_vertices.hpp"
+#include "core/phases/convert.hpp"
+#include "core/phases/decimate.hpp"
+#include "core/phases/enhance.hpp"
+#include "core/phases/input_surface.hpp"
 #include "core/remesh_options.hpp"
 #include "core/triangle_soup.hpp"
-#include "core/validate.hpp"
 
 namespace mesh567 {
 
@@ -20,27 +20,14 @@ namespace mesh567 {
 //!   using Mesh = ...;
 //!   Mesh from_soup(const TriangleSoup&);             TriangleSoup to_soup(const Mesh&);
 //!   std::size_t live_vertices(const Mesh&);          std::size_t live_faces(const Mesh&);
-//!   void remove_low_valence(Mesh&);                  bool subdivide_1_to_9(Mesh&, const RemeshOptions&);
-//!   void remove_high_valence(Mesh&, const RemeshOptions&);
+//!   ConversionResult convert_to_567(Mesh&, const ConvertOptions&, const AfterPhase&);
 //!   DecimateResult decimate(Mesh&, const DecimateOptions&);
-//!   void enhance(Mesh&, const TriangleSoup& input, const RemeshOptions&);
-//! The enhancement options both implementations' EnhanceOptions share, taken from the pipeline's.
-template <class EnhanceOptions>
-EnhanceOptions enhance_options(const RemeshOptions& options) {
-  EnhanceOptions enhancement;
-  enhancement.speed = options.smooth_speed;
-  enhancement.iterations = options.iterations;
-  enhancement.rigidity = options.rigidity;
-  return enhancement;
-}
-
+//!   EnhanceResult enhance(Mesh&, const InputSurface&, const EnhanceOptions&);
+//! The input is analysed once (validation, feature vertices, surface stars) and handed to decimation and
+//! enhancement. Throws std::invalid_argument when validate_input rejects the input.
 template <class Phases>
 RemeshResult run_remesh_pipeline(const TriangleSoup& input, const RemeshOptions& options) {
-  const ValidationReport report = validate_input(input);
-  if (!report.valid) {
-    throw std::invalid_argument("remesh needs a closed, oriented, manifold triangle mesh: " +
-                                (report.problems.empty() ? std::string("invalid mesh") : report.problems.front()));
-  }
+  const InputSurface surface(input, options.rigidity);
   RemeshResult result;
   typename Phases::Mesh mesh = Phases::from_soup(input);
   auto stage_start = std::chrono::steady_clock::now();
@@ -60,23 +47,21 @@ RemeshResult run_remesh_pipeline(const TriangleSoup& input, const RemeshOptions&
     return result;
   };
 
-  Phases::remove_low_valence(mesh);
-  if (finish(Stage::low_valence)) return done();
-
-  result.subdivided = Phases::subdivide_1_to_9(mesh, options);
-  if (finish(Stage::subdivide)) return done();
-
-  Phases::remove_high_valence(mesh, options);
-  if (finish(Stage::high_valence)) return done();
+  ConvertOptions conversion;
+  conversion.subdivide.threads = options.threads;
+  conversion.high_valence.alpha = options.alpha;
+  result.subdivided = Phases::convert_to_567(mesh, conversion, finish).subdivide.ran;
+  if (!result.stop_reason.empty()) return done();
 
   if (options.decimate) {
     DecimateOptions decimation;
     decimation.target_faces = options.target_faces.value_or(input.triangles.size());
     decimation.flip_flatness = options.flip_flatness;
-    decimation.pinned = feature_vertices(input, options.rigidity);
-    decimation.surface = &input;
+    decimation.pinned = surface.features();
+    decimation.surface = &surface;
     decimation.slide_tolerance = options.feature_slide;
     decimation.check_invariants = options.check_invariants;
+    decimation.on_progress = options.on_progress;
     result.stop_reason = Phases::decimate(mesh, decimation).stop_reason;
     if (finish(Stage::decimate)) return done();
   } else {
@@ -85,7 +70,12 @@ RemeshResult run_remesh_pipeline(const TriangleSoup& input, const RemeshOptions&
   }
 
   if (options.enhance) {
-    Phases::enhance(mesh, input, options);
+    EnhanceOptions enhancement;
+    enhancement.speed = options.smooth_speed;
+    enhancement.iterations = options.iterations;
+    enhancement.threads = options.threads;
+    enhancement.on_progress = options.on_progress;
+    Phases::enhance(mesh, surface, enhancement);
     finish(Stage::enhance);
   }
   return done();

@@ -48,7 +48,7 @@ enum class Reuse : bool { kNo, kQueued };
 
 class Decimator {
  public:
-  Decimator(HalfEdgeMesh& mesh, const DecimateOptions& options, const TriangleSoup& surface)
+  Decimator(HalfEdgeMesh& mesh, const DecimateOptions& options, const numeric::SurfaceStars& surface)
       : mesh_(mesh), options_(options), surface_(surface), queue_(mesh.edge_slots()) {
     const Index slots = mesh_.vertex_slots();
     quadrics_.resize(slots);
@@ -86,6 +86,9 @@ class Decimator {
         collapse_cheapest();
         faces -= 2;
         ++result.collapses;
+        if (options_.on_progress && result.collapses % kProgressInterval == 0) {
+          options_.on_progress(decimation_progress(result.faces_before, faces, options_.target_faces));
+        }
         continue;
       }
       ++result.flip_passes;
@@ -97,6 +100,7 @@ class Decimator {
       result.flips += flipped;
     }
     result.faces_after = faces;
+    if (options_.on_progress) options_.on_progress(decimation_progress(result.faces_before, faces, options_.target_faces));
     return result;
   }
 
@@ -504,7 +508,7 @@ class Decimator {
 
   HalfEdgeMesh& mesh_;
   const DecimateOptions& options_;
-  const numeric::SurfaceStars surface_;
+  const numeric::SurfaceStars& surface_;
   std::vector<Quadric> quadrics_;
   std::vector<VertexIndex> correspondence_;
   std::vector<std::uint8_t> valence_;  // 5..7 throughout, 8 at most for a moment
@@ -531,11 +535,9 @@ DecimateResult decimate(HalfEdgeMesh& mesh, const DecimateOptions& options) {
       throw std::invalid_argument("decimate: vertex " + std::to_string(v) + " has valence " + std::to_string(valence));
     }
   }
-  if (options.surface != nullptr) {
-    if (options.surface->triangles.empty()) throw std::invalid_argument("decimate: the surface has no triangle");
-    return Decimator(mesh, options, *options.surface).run();
-  }
-  return Decimator(mesh, options, mesh.to_soup()).run();
+  if (options.surface != nullptr) return Decimator(mesh, options, options.surface->stars()).run();
+  const numeric::SurfaceStars own_surface(mesh.to_soup());
+  return Decimator(mesh, options, own_surface).run();
 }
 
 }  // namespace mesh567::optimized

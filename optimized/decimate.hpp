@@ -1,13 +1,9 @@
 #pragma once
-//! Phase 4 (ALGORITHM-decimation-enhancement.md §4) on the flat-array mesh: greedy 5-6-7-preserving QEM
+//! Phase 4 (ALGORITHM.md §4) on the flat-array mesh: greedy 5-6-7-preserving QEM
 //! edge collapse with flip passes when no collapse is left. Same collapses, flips, positions and stop
 //! reason as reference::decimate.
 
-#include <cstddef>
-#include <string>
-#include <vector>
-
-#include "core/decimate_options.hpp"
+#include "core/phases/decimate.hpp"
 #include "optimized/half_edge_mesh.hpp"
 
 namespace mesh567::optimized {

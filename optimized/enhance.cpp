@@ -11,7 +11,6 @@
 #include "core/numeric/surface_normals.hpp"
 #include "core/numeric/surface_stars.hpp"
 #include "core/numeric/tangential_step.hpp"
-#include "core/validate.hpp"
 #include "optimized/parallel_for.hpp"
 
 namespace mesh567::optimized {
@@ -47,19 +46,17 @@ bool is_safe(const HalfEdgeMesh& mesh, Index v, const Vec3& x, VertexIndex k, co
 
 }  // namespace
 
-EnhanceResult enhance(HalfEdgeMesh& mesh, const TriangleSoup& input_surface, const EnhanceOptions& options) {
-  if (!std::isfinite(options.speed) || !std::isfinite(options.rigidity) || options.iterations < 0) {
-    throw std::invalid_argument("enhance: speed and rigidity must be finite and iterations non-negative");
+EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, const EnhanceOptions& options) {
+  if (!std::isfinite(options.speed) || options.iterations < 0) {
+    throw std::invalid_argument("enhance: speed must be finite and iterations non-negative");
   }
-  const ValidationReport report = validate(input_surface);
-  if (!report.valid) throw std::invalid_argument("enhance: input surface: " + report.problems.front());
-  const std::vector<bool> input_feature = feature_vertices(input_surface, options.rigidity);
+  const std::vector<bool>& input_feature = input_surface.features();
   const Index slots = mesh.vertex_slots();
   std::vector<bool> fixed(slots, false);
   EnhanceResult result;
   for (Index v = 0; v < slots; ++v) {
     if (!mesh.vertex_live(v) || v >= input_feature.size() || !input_feature[v]) continue;
-    if (mesh.position(v) != input_surface.positions[v]) {
+    if (mesh.position(v) != input_surface.positions()[v]) {
       throw std::invalid_argument("enhance: feature vertex " + std::to_string(v) +
                                   " is not at its input position (pin features during decimation)");
     }
@@ -67,7 +64,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const TriangleSoup& input_surface, con
     ++result.fixed_vertices;
   }
 
-  const numeric::SurfaceStars stars(input_surface);
+  const numeric::SurfaceStars& stars = input_surface.stars();
   const std::vector<Vec3> normals = numeric::vertex_normals(stars);
   std::vector<VertexIndex> correspondence(slots, 0);
   parallel_for(slots, options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
@@ -84,6 +81,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const TriangleSoup& input_surface, con
   std::vector<Vec3> accepted;
   std::vector<Vec3> proposed(slots);
   std::vector<VertexIndex> proposed_correspondence(slots, 0);
+  const std::size_t live_faces = mesh.live_faces();
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     start = mesh.positions();
     parallel_for(slots, options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
@@ -128,6 +126,9 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const TriangleSoup& input_surface, con
       if (mesh.vertex_live(v) && !fixed[v]) mesh.set_position(v, accepted[v]);
     }
     ++result.iterations;
+    if (options.on_progress) {
+      options.on_progress({Stage::enhance, result.iterations, static_cast<std::size_t>(options.iterations), live_faces});
+    }
   }
   return result;
 }

@@ -3,31 +3,16 @@
 //! has valence at most 7, each split peeling off a new valence-7 vertex; the new vertices are then
 //! relaxed. Same result as reference::remove_high_valence, bit for bit.
 
-#include <cstddef>
 #include <vector>
 
+#include "core/phases/high_valence.hpp"
 #include "optimized/half_edge_mesh.hpp"
 
 namespace mesh567::optimized {
 
-struct HighValenceOptions {
-  //! Weight of a new vertex's own position in u <- (alpha * u + sum of neighbours) / (alpha + deg u).
-  double alpha = 50.0;
-  //! Jacobi iterations per pivot: the larger of this and ceil(k / 2) for its k new vertices.
-  int relaxation_iterations = 0;
-};
-
-struct PivotSplit {
-  Index pivot = 0;
-  int input_valence = 0;            //!< h > 7
-  std::vector<Index> new_vertices;  //!< floor((h - 2) / 3) - 1 of them, in creation order
-};
-
-struct HighValenceResult {
-  std::vector<PivotSplit> pivots;  //!< ascending pivot index
-  std::size_t vertices_added = 0;
-  std::size_t faces_after = 0;
-};
+using mesh567::HighValenceOptions;
+using mesh567::HighValenceResult;
+using mesh567::PivotSplit;
 
 //! Visits every vertex in ascending index, new ones included, and splits each of valence h > 7 with the
 //! arcs of §3.2-3.3, then relaxes its new vertices (§3.4). Precondition: no deleted vertex and alpha > 0

@@ -3,12 +3,10 @@
 #include <cstddef>
 
 #include "core/remesh_pipeline.hpp"
+#include "optimized/convert.hpp"
 #include "optimized/decimate.hpp"
 #include "optimized/enhance.hpp"
 #include "optimized/half_edge_mesh.hpp"
-#include "optimized/high_valence.hpp"
-#include "optimized/low_valence.hpp"
-#include "optimized/subdivide.hpp"
 
 namespace mesh567::optimized {
 namespace {
@@ -21,24 +19,14 @@ struct OptimizedPhases {
   static std::size_t live_vertices(const Mesh& mesh) { return mesh.live_vertices(); }
   static std::size_t live_faces(const Mesh& mesh) { return mesh.live_faces(); }
 
-  static void remove_low_valence(Mesh& mesh) { optimized::remove_low_valence(mesh); }
-  static bool subdivide_1_to_9(Mesh& mesh, const RemeshOptions& options) {
-    SubdivideOptions subdivision;
-    subdivision.threads = options.threads;
-    return optimized::subdivide_1_to_9(mesh, subdivision).ran;
-  }
-  static void remove_high_valence(Mesh& mesh, const RemeshOptions& options) {
-    HighValenceOptions high;
-    high.alpha = options.alpha;
-    optimized::remove_high_valence(mesh, high);
+  static ConversionResult convert_to_567(Mesh& mesh, const ConvertOptions& options, const AfterPhase& after_phase) {
+    return optimized::convert_to_567(mesh, options, after_phase);
   }
   static DecimateResult decimate(Mesh& mesh, const DecimateOptions& options) {
     return optimized::decimate(mesh, options);
   }
-  static void enhance(Mesh& mesh, const TriangleSoup& input, const RemeshOptions& options) {
-    EnhanceOptions enhancement = enhance_options<EnhanceOptions>(options);
-    enhancement.threads = options.threads;
-    optimized::enhance(mesh, input, enhancement);
+  static EnhanceResult enhance(Mesh& mesh, const InputSurface& input, const EnhanceOptions& options) {
+    return optimized::enhance(mesh, input, options);
   }
 };
 

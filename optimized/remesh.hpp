@@ -7,7 +7,7 @@
 
 namespace mesh567::optimized {
 
-//! Remeshes `input` (a soup that validate() accepts; std::invalid_argument otherwise) into a 5-6-7 mesh
+//! Remeshes `input` (a soup that validate_input() accepts; std::invalid_argument otherwise) into a 5-6-7 mesh
 //! of the same genus: the reference's output soup, stop reason and per-stage counts, exactly.
 RemeshResult remesh(const TriangleSoup& input, const RemeshOptions& options = {});
 

@@ -3,26 +3,15 @@
 //! refined arrays (no face-by-face insertion). Same vertices, positions and faces as
 //! reference::subdivide_1_to_9.
 
-#include <cstddef>
 #include <vector>
 
+#include "core/phases/subdivide.hpp"
 #include "optimized/half_edge_mesh.hpp"
 
 namespace mesh567::optimized {
 
-struct SubdivideOptions {
-  //! Subdivide even when no vertex has valence above 7.
-  bool force = false;
-  //! Threads for building the refined arrays, split into contiguous vertex, edge and face ranges; 0 means
-  //! std::thread::hardware_concurrency(). The mesh built does not depend on it, down to the arrays.
-  unsigned threads = 0;
-};
-
-struct SubdivideResult {
-  bool ran = false;
-  std::size_t vertices_added = 0;  //!< 2E + F when it ran
-  std::size_t faces_after = 0;
-};
+using mesh567::SubdivideOptions;
+using mesh567::SubdivideResult;
 
 //! Replaces `mesh` by its 1-to-9 subdivision unless no vertex has valence above 7 and `force` is off
 //! (§2.1). Vertices V + 2e, V + 2e + 1 are the edge points of the e-th edge (a < b) in lexicographic

@@ -2,12 +2,10 @@
 
 namespace mesh567::reference {
 
-ConversionResult convert_to_567(Mesh& mesh, const ConvertOptions& options) {
-  ConversionResult result;
-  result.low_valence = remove_low_valence(mesh);
-  result.subdivide = subdivide_1_to_9(mesh, options.subdivide);
-  result.high_valence = remove_high_valence(mesh, options.high_valence);
-  return result;
+ConversionResult convert_to_567(Mesh& mesh, const ConvertOptions& options, const AfterPhase& after_phase) {
+  return run_conversion([&] { return remove_low_valence(mesh); },
+                        [&] { return subdivide_1_to_9(mesh, options.subdivide); },
+                        [&] { return remove_high_valence(mesh, options.high_valence); }, after_phase);
 }
 
 }  // namespace mesh567::reference

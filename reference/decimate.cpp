@@ -77,7 +77,7 @@ void check_closed_567(const Mesh& mesh, const std::string& where) {
 
 class Decimator {
  public:
-  Decimator(Mesh& mesh, const DecimateOptions& options, const TriangleSoup& surface)
+  Decimator(Mesh& mesh, const DecimateOptions& options, const numeric::SurfaceStars& surface)
       : mesh_(mesh), options_(options), surface_(surface) {
     quadrics_.resize(mesh_.n_vertices());
     correspondence_.resize(mesh_.n_vertices());
@@ -103,6 +103,9 @@ class Decimator {
         collapse_cheapest();
         faces -= 2;
         ++result.collapses;
+        if (options_.on_progress && result.collapses % kProgressInterval == 0) {
+          options_.on_progress(decimation_progress(result.faces_before, faces, options_.target_faces));
+        }
         continue;
       }
       ++result.flip_passes;
@@ -114,6 +117,7 @@ class Decimator {
       result.flips += flipped;
     }
     result.faces_after = faces;
+    if (options_.on_progress) options_.on_progress(decimation_progress(result.faces_before, faces, options_.target_faces));
     return result;
   }
 
@@ -405,7 +409,7 @@ class Decimator {
 
   Mesh& mesh_;
   const DecimateOptions& options_;
-  const numeric::SurfaceStars surface_;
+  const numeric::SurfaceStars& surface_;
   std::vector<Quadric> quadrics_;
   std::vector<VertexIndex> correspondence_;
   std::vector<Key> keys_;
@@ -428,11 +432,9 @@ DecimateResult decimate(Mesh& mesh, const DecimateOptions& options) {
                                   std::to_string(valence) + (mesh.is_boundary(v) ? " on a boundary" : ""));
     }
   }
-  if (options.surface != nullptr) {
-    if (options.surface->triangles.empty()) throw std::invalid_argument("decimate: the surface has no triangle");
-    return Decimator(mesh, options, *options.surface).run();
-  }
-  return Decimator(mesh, options, to_soup(mesh)).run();
+  if (options.surface != nullptr) return Decimator(mesh, options, options.surface->stars()).run();
+  const numeric::SurfaceStars own_surface(to_soup(mesh));
+  return Decimator(mesh, options, own_surface).run();
 }
 
 }  // namespace mesh567::reference

@@ -2,11 +2,7 @@
 //! Phase 4 of the pipeline: greedy 5-6-7-preserving decimation by edge collapse, with edge flips that
 //! create new collapsible edges when none is left (ALGORITHM.md, section 4, is the normative text).
 
-#include <cstddef>
-#include <string>
-#include <vector>
-
-#include "core/decimate_options.hpp"
+#include "core/phases/decimate.hpp"
 #include "reference/openmesh_mesh.hpp"
 
 namespace mesh567::reference {

@@ -12,7 +12,6 @@
 #include "core/numeric/surface_normals.hpp"
 #include "core/numeric/surface_stars.hpp"
 #include "core/numeric/tangential_step.hpp"
-#include "core/validate.hpp"
 
 namespace mesh567::reference {
 namespace {
@@ -45,20 +44,18 @@ bool is_safe(const Mesh& mesh, VH v, const Vec3& x, VertexIndex k, const std::ve
 
 }  // namespace
 
-EnhanceResult enhance(Mesh& mesh, const TriangleSoup& input_surface, const EnhanceOptions& options) {
-  if (!std::isfinite(options.speed) || !std::isfinite(options.rigidity) || options.iterations < 0) {
-    throw std::invalid_argument("enhance: speed and rigidity must be finite and iterations non-negative");
+EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const EnhanceOptions& options) {
+  if (!std::isfinite(options.speed) || options.iterations < 0) {
+    throw std::invalid_argument("enhance: speed must be finite and iterations non-negative");
   }
-  const ValidationReport report = validate(input_surface);
-  if (!report.valid) throw std::invalid_argument("enhance: input surface: " + report.problems.front());
-  const std::vector<bool> input_feature = feature_vertices(input_surface, options.rigidity);
+  const std::vector<bool>& input_feature = input_surface.features();
   const std::size_t slots = mesh.n_vertices();
   std::vector<bool> fixed(slots, false);
   EnhanceResult result;
   for (const VH v : mesh.vertices()) {
     const std::size_t i = static_cast<std::size_t>(v.idx());
     if (i >= input_feature.size() || !input_feature[i]) continue;
-    if (to_vec3(mesh.point(v)) != input_surface.positions[i]) {
+    if (to_vec3(mesh.point(v)) != input_surface.positions()[i]) {
       throw std::invalid_argument("enhance: feature vertex " + std::to_string(i) +
                                   " is not at its input position (pin features during decimation)");
     }
@@ -66,7 +63,7 @@ EnhanceResult enhance(Mesh& mesh, const TriangleSoup& input_surface, const Enhan
     ++result.fixed_vertices;
   }
 
-  const numeric::SurfaceStars stars(input_surface);
+  const numeric::SurfaceStars& stars = input_surface.stars();
   const std::vector<Vec3> normals = numeric::vertex_normals(stars);
   std::vector<VertexIndex> correspondence(slots, 0);
   for (const VH v : mesh.vertices()) {
@@ -82,6 +79,8 @@ EnhanceResult enhance(Mesh& mesh, const TriangleSoup& input_surface, const Enhan
   std::vector<Vec3> proposed(slots);
   std::vector<VertexIndex> proposed_correspondence(slots, 0);
   std::vector<VertexIndex> ring;
+  std::size_t live_faces = 0;
+  for ([[maybe_unused]] const Mesh::FaceHandle f : mesh.faces()) ++live_faces;
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     for (const VH v : mesh.vertices()) start[static_cast<std::size_t>(v.idx())] = to_vec3(mesh.point(v));
     for (const VH v : mesh.vertices()) {
@@ -123,6 +122,9 @@ EnhanceResult enhance(Mesh& mesh, const TriangleSoup& input_surface, const Enhan
       if (!fixed[i]) mesh.set_point(v, to_point(accepted[i]));
     }
     ++result.iterations;
+    if (options.on_progress) {
+      options.on_progress({Stage::enhance, result.iterations, static_cast<std::size_t>(options.iterations), live_faces});
+    }
   }
   return result;
 }

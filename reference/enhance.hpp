@@ -3,37 +3,17 @@
 //! guarded so that no face turns to face into the surface, feature vertices held fixed (ALGORITHM.md,
 //! section 5, is the normative text). Connectivity never changes.
 
-#include <cstddef>
-#include <vector>
-
-#include "core/feature_vertices.hpp"
-#include "core/triangle_soup.hpp"
+#include "core/phases/enhance.hpp"
+#include "core/phases/input_surface.hpp"
 #include "reference/openmesh_mesh.hpp"
 
 namespace mesh567::reference {
 
-struct EnhanceOptions {
-  //! Each relaxation moves a vertex this fraction of the way to its neighbours' centroid, within the plane
-  //! normal to the input surface at the vertex's correspondence.
-  double speed = 0.1;
-  //! Number of relax-then-project iterations.
-  int iterations = 10;
-  //! An input vertex is a feature when two of its incident faces have unit normals whose dot product
-  //! is below this (the paper's r, usually 0.1 to 0.2).
-  double rigidity = 0.15;
-};
-
-struct EnhanceResult {
-  std::size_t iterations = 0;
-  //! Live pipeline vertices held fixed because they are input feature vertices.
-  std::size_t fixed_vertices = 0;
-  //! (vertex, iteration) pairs in which the guard refused both the relaxed-and-projected position and the
-  //! projection of the vertex's current position, so the vertex stayed where it was.
-  std::size_t rejected_moves = 0;
-};
+using mesh567::EnhanceOptions;
+using mesh567::EnhanceResult;
 
 //! Relaxes and back-projects every live vertex of `mesh` onto `input_surface`, except the feature
-//! vertices: pipeline vertex i is one when i < input vertex count and feature_vertices(...)[i]; the
+//! vertices: pipeline vertex i is one when i < input vertex count and input_surface.features()[i]; the
 //! conversion phases keep input vertex i as vertex i at its input position, and decimation keeps it
 //! there when it is pinned (DecimateOptions::pinned). Every vertex has a correspondence, an input vertex
 //! whose star it lies on; a face is upright when it faces along the sum of its corners' input vertex
@@ -45,9 +25,9 @@ struct EnhanceResult {
 //! a face degenerate, hence a mesh that validate() accepts stays valid; the number of reversed faces
 //! never increases (so a mesh with none keeps none). A vertex that ever moved lies on an input triangle
 //! (up to the rounding of the closest-point formula); one whose moves were all refused keeps its position.
-//! Throws std::invalid_argument when the input surface is not valid (validate()), a feature vertex is
-//! not at its input position, or an option is not finite or iterations is negative.
+//! Throws std::invalid_argument when a feature vertex is not at its input position, speed is not finite
+//! or iterations is negative (the input surface was validated when it was analysed).
 //! O(V log V) to find the first correspondences, then O(V) per iteration.
-EnhanceResult enhance(Mesh& mesh, const TriangleSoup& input_surface, const EnhanceOptions& options = {});
+EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const EnhanceOptions& options = {});
 
 }  // namespace mesh567::reference

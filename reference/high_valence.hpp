@@ -2,32 +2,14 @@
 //! Phase 3 of the pipeline (ALGORITHM.md §3): removes every vertex of valence above 7 by repeated vertex
 //! splits, each of which peels off a new valence-7 vertex.
 
-#include <cstddef>
-#include <vector>
-
-#include "core/triangle_soup.hpp"
+#include "core/phases/high_valence.hpp"
 #include "reference/openmesh_mesh.hpp"
 
 namespace mesh567::reference {
 
-struct HighValenceOptions {
-  //! Weight of a new vertex's own position in the relaxation u ← (α·u + Σ neighbours) / (α + deg u).
-  double alpha = 50.0;
-  //! Jacobi iterations per pivot: the larger of this and ceil(k / 2) for the pivot's k new vertices.
-  int relaxation_iterations = 0;
-};
-
-struct PivotSplit {
-  VertexIndex pivot = 0;
-  int input_valence = 0;                //!< h > 7
-  std::vector<VertexIndex> new_vertices;  //!< floor((h − 2) / 3) − 1 of them, in creation order
-};
-
-struct HighValenceResult {
-  std::vector<PivotSplit> pivots;  //!< in visit order (ascending pivot index)
-  std::size_t vertices_added = 0;
-  std::size_t faces_after = 0;
-};
+using mesh567::HighValenceOptions;
+using mesh567::HighValenceResult;
+using mesh567::PivotSplit;
 
 //! Visits every vertex in ascending index (new vertices included) and splits each one of valence h > 7
 //! at its visit until it has valence ≤ 7 (ALGORITHM.md §3.1–3.3): it ends with valence h − 3k ∈ {5, 6, 7}

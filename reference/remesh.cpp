@@ -3,12 +3,10 @@
 #include <cstddef>
 
 #include "core/remesh_pipeline.hpp"
+#include "reference/convert.hpp"
 #include "reference/decimate.hpp"
 #include "reference/enhance.hpp"
-#include "reference/high_valence.hpp"
-#include "reference/low_valence.hpp"
 #include "reference/openmesh_mesh.hpp"
-#include "reference/subdivide.hpp"
 
 namespace mesh567::reference {
 namespace {
@@ -30,20 +28,14 @@ struct ReferencePhases {
     return mesh.n_faces() - deleted;
   }
 
-  static void remove_low_valence(Mesh& mesh) { reference::remove_low_valence(mesh); }
-  static bool subdivide_1_to_9(Mesh& mesh, const RemeshOptions& /*one thread*/) {
-    return reference::subdivide_1_to_9(mesh).ran;
-  }
-  static void remove_high_valence(Mesh& mesh, const RemeshOptions& options) {
-    HighValenceOptions high;
-    high.alpha = options.alpha;
-    reference::remove_high_valence(mesh, high);
+  static ConversionResult convert_to_567(Mesh& mesh, const ConvertOptions& options, const AfterPhase& after_phase) {
+    return reference::convert_to_567(mesh, options, after_phase);
   }
   static DecimateResult decimate(Mesh& mesh, const DecimateOptions& options) {
     return reference::decimate(mesh, options);
   }
-  static void enhance(Mesh& mesh, const TriangleSoup& input, const RemeshOptions& options) {
-    reference::enhance(mesh, input, enhance_options<EnhanceOptions>(options));
+  static EnhanceResult enhance(Mesh& mesh, const InputSurface& input, const EnhanceOptions& options) {
+    return reference::enhance(mesh, input, options);
   }
 };
 

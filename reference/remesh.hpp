@@ -7,7 +7,7 @@
 
 namespace mesh567::reference {
 
-//! Remeshes `input` (a soup that validate() accepts; std::invalid_argument otherwise) into a 5-6-7
+//! Remeshes `input` (a soup that validate_input() accepts; std::invalid_argument otherwise) into a 5-6-7
 //! mesh of the same genus. Deterministic: the same input and options give the same output soup.
 RemeshResult remesh(const TriangleSoup& input, const RemeshOptions& options = {});
 

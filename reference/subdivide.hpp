@@ -2,23 +2,13 @@
 //! Phase 2 of the pipeline (ALGORITHM.md §2): 1-to-9 planar subdivision, every edge cut in three and
 //! every face in nine, which separates every original vertex from every other by two valence-6 vertices.
 
-#include <cstddef>
-
+#include "core/phases/subdivide.hpp"
 #include "reference/openmesh_mesh.hpp"
 
 namespace mesh567::reference {
 
-struct SubdivideOptions {
-  //! Subdivide even when no vertex has valence above 7 (by default the phase is then skipped, since
-  //! the only purpose of the subdivision is to prepare high-valence removal).
-  bool force = false;
-};
-
-struct SubdivideResult {
-  bool ran = false;
-  std::size_t vertices_added = 0;  //!< 2E + F when it ran
-  std::size_t faces_after = 0;
-};
+using mesh567::SubdivideOptions;
+using mesh567::SubdivideResult;
 
 //! Replaces `mesh` by its 1-to-9 subdivision unless it is skipped (ALGORITHM.md §2.1). The original
 //! vertices keep their indices, positions and valences; the 2E edge points and then the F face centres

@@ -12,6 +12,7 @@
 
 #include <limits>
 
+#include "core/feature_vertices.hpp"
 #include "core/validate.hpp"
 #include "optimized/decimate.hpp"
 #include "optimized/enhance.hpp"
@@ -162,16 +163,14 @@ RC_GTEST_PROP(OptimizedEnhancement, MatchesReference, ()) {
   oo.slide_tolerance = s.slide;
   decimate(opt, oo);
 
-  reference::EnhanceOptions re;
-  EnhanceOptions oe;
-  re.iterations = oe.iterations = *rc::gen::inRange(0, 12);
-  re.speed = oe.speed = *rc::gen::element(0.1, 0.5, 1.0);
-  const reference::EnhanceResult rr = reference::enhance(ref, s.input, re);
-  const EnhanceResult orr = enhance(opt, s.input, oe);
+  EnhanceOptions options;
+  options.iterations = *rc::gen::inRange(0, 12);
+  options.speed = *rc::gen::element(0.1, 0.5, 1.0);
+  const InputSurface surface(s.input, 0.15);
+  const EnhanceResult rr = reference::enhance(ref, surface, options);
+  const EnhanceResult orr = enhance(opt, surface, options);
   RC_ASSERT(verify::first_difference(opt.to_soup(), reference::to_soup(ref)) == "");
-  RC_ASSERT(orr.iterations == rr.iterations);
-  RC_ASSERT(orr.fixed_vertices == rr.fixed_vertices);
-  RC_ASSERT(orr.rejected_moves == rr.rejected_moves);
+  RC_ASSERT(orr == rr);
   RC_CLASSIFY(orr.rejected_moves > 0, "some move rejected by the guard");
 }
 

@@ -198,23 +198,21 @@ std::string compare_thread_counts(const TriangleSoup& input, RemeshOptions optio
 
 // enhance() alone on the converted mesh (phases 1-3 keep every input vertex at its input position, so
 // the input's features are where enhance expects them): positions and report for every thread count.
-std::string compare_enhance_thread_counts(const TriangleSoup& input, EnhanceOptions options) {
+std::string compare_enhance_thread_counts(const TriangleSoup& input, double rigidity, EnhanceOptions options) {
+  const InputSurface surface(input, rigidity);
   HalfEdgeMesh converted = HalfEdgeMesh::from_soup(input);
   convert_to_567(converted);
   HalfEdgeMesh first = converted;
   options.threads = kThreadCounts[0];
-  const EnhanceResult first_result = enhance(first, input, options);
+  const EnhanceResult first_result = enhance(first, surface, options);
   for (const unsigned threads : kThreadCounts) {
     if (threads == kThreadCounts[0]) continue;
     HalfEdgeMesh mesh = converted;
     options.threads = threads;
-    const EnhanceResult result = enhance(mesh, input, options);
+    const EnhanceResult result = enhance(mesh, surface, options);
     const std::string at = std::to_string(threads) + " threads: ";
     if (auto d = verify::first_difference(mesh.to_soup(), first.to_soup()); !d.empty()) return at + d;
-    if (result.iterations != first_result.iterations || result.fixed_vertices != first_result.fixed_vertices ||
-        result.rejected_moves != first_result.rejected_moves) {
-      return at + "enhancement report differs";
-    }
+    if (result != first_result) return at + "enhancement report differs";
   }
   return {};
 }
@@ -238,12 +236,12 @@ RC_GTEST_PROP(OptimizedThreads, RemeshSameBitsForAnyThreadCount, ()) {
 
 RC_GTEST_PROP(OptimizedThreads, EnhanceSameBitsForAnyThreadCount, ()) {
   const TriangleSoup input = *rc::gen::resize(verify::property_size(40), verify::any_mesh());
+  const double rigidity = *rc::gen::element(0.15, 0.5, -1.0);
   EnhanceOptions options;
-  options.rigidity = *rc::gen::element(0.15, 0.5, -1.0);
   options.speed = *rc::gen::element(0.1, 0.5, 1.0);
   options.iterations = *rc::gen::inRange(1, 5);
   RC_CLASSIFY(input.triangles.size() >= 128, "enhancement split over threads");  // 9x the faces, 1/2 the vertices
-  RC_ASSERT(compare_enhance_thread_counts(input, options) == "");
+  RC_ASSERT(compare_enhance_thread_counts(input, rigidity, options) == "");
 }
 
 // Meshes of several genera whose output has more than 256 vertices (enhancement's smallest range per
@@ -269,7 +267,7 @@ TEST(OptimizedThreads, RemeshSameBitsForAnyThreadCountOnFixedMeshesAndMatchesRef
 TEST(OptimizedThreads, EnhanceSameBitsForAnyThreadCountOnFixedMeshes) {
   for (const auto& [name, soup] : fixed_meshes()) {
     SCOPED_TRACE(name);
-    EXPECT_EQ(compare_enhance_thread_counts(soup, {}), "");
+    EXPECT_EQ(compare_enhance_thread_counts(soup, RemeshOptions{}.rigidity, {}), "");
   }
 }
 

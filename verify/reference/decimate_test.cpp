@@ -14,6 +14,7 @@
 #include <random>
 #include <utility>
 
+#include "core/feature_vertices.hpp"
 #include "core/validate.hpp"
 #include "reference/decimate.hpp"
 #include "reference/convert.hpp"

@@ -15,6 +15,7 @@
 #include <random>
 #include <set>
 
+#include "core/feature_vertices.hpp"
 #include "core/numeric/closest_point.hpp"
 #include "core/numeric/face_geometry.hpp"
 #include "core/validate.hpp"
@@ -92,9 +93,8 @@ RC_GTEST_PROP(Enhance, JitteredMeshReturnsOntoTheSurface, ()) {
   }
   const TriangleSoup before = to_soup(mesh);
   EnhanceOptions options;
-  options.rigidity = rigidity;
   options.iterations = *rc::gen::inRange(1, 12);
-  const EnhanceResult result = enhance(mesh, input, options);
+  const EnhanceResult result = enhance(mesh, InputSurface(input, rigidity), options);
   RC_ASSERT(result.iterations == static_cast<std::size_t>(options.iterations));
   RC_ASSERT(result.fixed_vertices == static_cast<std::size_t>(std::count(feature.begin(), feature.end(), true)));
   const std::size_t off_surface = check_enhanced(before, to_soup(mesh), input, live_vertices(mesh), feature, result);
@@ -282,7 +282,8 @@ EnhanceResult check_pipeline(const TriangleSoup& input) {
   DecimateOptions decimate_options;
   decimate_options.target_faces = input.triangles.size();
   decimate_options.pinned = feature;
-  decimate_options.surface = &input;
+  const InputSurface surface(input, 0.15);
+  decimate_options.surface = &surface;
   decimate(mesh, decimate_options);
   const TriangleSoup before = to_soup(mesh);
   RC_ASSERT(validate(before).valid);
@@ -291,7 +292,7 @@ EnhanceResult check_pipeline(const TriangleSoup& input) {
   RC_ASSERT(verify::positions_off_surface(before, input).empty());
   const std::vector<Mesh::VertexHandle> live = live_vertices(mesh);
   const Mesh decimated = mesh;
-  const EnhanceResult result = enhance(mesh, input, {});
+  const EnhanceResult result = enhance(mesh, surface, {});
   const TriangleSoup after = to_soup(mesh);
 
   RC_ASSERT(validate(after).valid);
@@ -307,7 +308,7 @@ EnhanceResult check_pipeline(const TriangleSoup& input) {
     Mesh prefix = decimated;
     EnhanceOptions options;
     options.iterations = k;
-    enhance(prefix, input, options);
+    enhance(prefix, surface, options);
     const std::vector<Vec3> current = to_soup(prefix).positions;
     check_single_moves(previous, current, after.triangles);
     previous = current;
@@ -364,8 +365,8 @@ RC_GTEST_PROP(Enhance, ResultDependsOnVertexIndicesAndPositionsOnly, ()) {
   };
   Mesh a = to_openmesh(moved);
   Mesh b = to_openmesh(shuffled(moved));
-  enhance(a, input);
-  enhance(b, shuffled(input));
+  enhance(a, InputSurface(input, 0.15));
+  enhance(b, InputSurface(shuffled(input), 0.15));
   RC_ASSERT(to_soup(a) == to_soup(b));
 }
 
@@ -395,7 +396,6 @@ TEST(Enhance, GuardRefusesTheSecondVertexProjectedOntoACorner) {
   const Vec3 apex = input.positions[0];
   const std::array<Vec3, 3> cap{Vec3{0.4, 0, 4.5}, Vec3{-0.18, 0.36, 4.5}, Vec3{-0.18, -0.36, 4.5}};
   EnhanceOptions options;
-  options.rigidity = -1.5;
   options.iterations = 1;
   // Each labelling gives the lowest cap index to another cap vertex.
   for (VertexIndex first = 0; first < 3; ++first) {
@@ -409,7 +409,7 @@ TEST(Enhance, GuardRefusesTheSecondVertexProjectedOntoACorner) {
     ASSERT_TRUE(validate(shape).valid);
 
     Mesh mesh = to_openmesh(shape);
-    const EnhanceResult result = enhance(mesh, input, options);
+    const EnhanceResult result = enhance(mesh, InputSurface(input, -1.5), options);
     EXPECT_EQ(result.fixed_vertices, 0U);
     EXPECT_EQ(result.rejected_moves, 2U);
     const TriangleSoup after = to_soup(mesh);
@@ -425,7 +425,7 @@ TEST(Enhance, GuardRefusesTheSecondVertexProjectedOntoACorner) {
     EXPECT_EQ(at_apex, 1U) << "labelling " << first;
 
     Mesh longer = to_openmesh(shape);
-    const EnhanceResult longer_result = enhance(longer, input, {.speed = 0.1, .iterations = 10, .rigidity = -1.5});
+    const EnhanceResult longer_result = enhance(longer, InputSurface(input, -1.5), {.speed = 0.1, .iterations = 10});
     const TriangleSoup longer_after = to_soup(longer);
     EXPECT_GT(longer_result.rejected_moves, 0U);
     EXPECT_TRUE(validate(longer_after).valid);
@@ -475,7 +475,7 @@ TEST(Enhance, RepairsFacesFoldedIntoTheSurface) {
   ASSERT_GT(facing_in(folded), 0U);
 
   Mesh mesh = to_openmesh(folded);
-  const EnhanceResult result = enhance(mesh, input, {.speed = 1.0, .iterations = 5, .rigidity = -1.5});
+  const EnhanceResult result = enhance(mesh, InputSurface(input, -1.5), {.speed = 1.0, .iterations = 5});
   const TriangleSoup after = to_soup(mesh);
   EXPECT_EQ(result.fixed_vertices, 0U);
   EXPECT_TRUE(validate(after).valid);
@@ -491,7 +491,7 @@ TEST(Enhance, UnreferencedInputVertexIsNeverACorrespondence) {
   TriangleSoup shape = verify::icosahedron();
   shape.positions[3] = stray;
   Mesh mesh = to_openmesh(shape);
-  enhance(mesh, input);
+  enhance(mesh, InputSurface(input, 0.15));
   EXPECT_LE(distance_to_surface(to_vec3(mesh.point(Mesh::VertexHandle(3))), input), 1e-12);
 }
 
@@ -499,14 +499,14 @@ TEST(Enhance, RejectsAFeatureVertexThatMoved) {
   const TriangleSoup input = verify::tetrahedron();
   Mesh mesh = to_openmesh(input);
   mesh.set_point(Mesh::VertexHandle(2), mesh.point(Mesh::VertexHandle(2)) * 1.01);
-  EXPECT_THROW(enhance(mesh, input), std::invalid_argument);
+  EXPECT_THROW(enhance(mesh, InputSurface(input, 0.15)), std::invalid_argument);
 }
 
 TEST(Enhance, RejectsNegativeIterations) {
   Mesh mesh = to_openmesh(verify::icosahedron());
   EnhanceOptions options;
   options.iterations = -1;
-  EXPECT_THROW(enhance(mesh, verify::icosahedron(), options), std::invalid_argument);
+  EXPECT_THROW(enhance(mesh, InputSurface(verify::icosahedron(), 0.15), options), std::invalid_argument);
 }
 
 TEST(Enhance, ZeroIterationsChangeNothing) {
@@ -516,7 +516,7 @@ TEST(Enhance, ZeroIterationsChangeNothing) {
   const TriangleSoup before = to_soup(mesh);
   EnhanceOptions options;
   options.iterations = 0;
-  enhance(mesh, input, options);
+  enhance(mesh, InputSurface(input, 0.15), options);
   EXPECT_EQ(to_soup(mesh), before);
 }
 
@@ -527,7 +527,7 @@ TEST(Enhance, FineMeshOverCoarseSurfaceIsFast) {
   for (Vec3& p : fine.positions) p = p * 1.01;
   Mesh mesh = to_openmesh(fine);
   const auto start = std::chrono::steady_clock::now();
-  const EnhanceResult result = enhance(mesh, input, {});
+  const EnhanceResult result = enhance(mesh, InputSurface(input, 0.15), {});
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("enhanced %zu vertices in %.2f s\n", mesh.n_vertices(), seconds);
   EXPECT_EQ(result.iterations, 10U);

@@ -1,4 +1,4 @@
-#include "core/remesh_options.hpp"
+#include "core/phases/stage.hpp"
 
 namespace mesh567 {
 

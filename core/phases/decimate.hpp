@@ -6,7 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/triangle_soup.hpp"
+#include "core/phases/input_surface.hpp"
+#include "core/phases/progress.hpp"
 
 namespace mesh567 {
 
@@ -22,19 +23,21 @@ struct DecimateOptions {
   double length_weight = 0.1;
   //! Vertex i is pinned when i < pinned.size() and pinned[i]: it never moves, it survives every collapse
   //! with an unpinned vertex, and an edge between two pinned vertices collapses only by a crease slide.
-  //! The pipeline pins the input's feature vertices (reference/enhance.hpp) so that geometry enhancement finds them
-  //! where they were.
+  //! The pipeline pins the input's feature vertices (InputSurface::features) so that geometry enhancement
+  //! finds them where they were.
   std::vector<bool> pinned;
   //! Two pinned vertices may merge when the merged quadric at one of them is at most this times the
   //! squared edge length (a slide along a crease; the survivor stays put). 0 keeps every pinned vertex.
   double slide_tolerance = 0.0;
   //! The surface every collapse's placement is projected onto, so that vertices stay on it (the pipeline
-  //! passes its input); nullptr means the mesh itself as decimation starts. Must outlive the call.
-  const TriangleSoup* surface = nullptr;
+  //! passes its input's analysis); nullptr means the mesh itself as decimation starts. Must outlive the call.
+  const InputSurface* surface = nullptr;
   //! Test mode: after every collapse and flip, check the mesh (validate), every valence in 5..7 and
   //! every cached edge cost and admissibility against a fresh evaluation; throw std::logic_error on a
   //! violation. O(E) per operation.
   bool check_invariants = false;
+  //! Told the faces removed so far every kProgressInterval collapses and flips, and at the end.
+  ProgressCallback on_progress;
 };
 
 //! Why decimation stopped.
@@ -51,5 +54,12 @@ struct DecimateResult {
   //! flip pass flipped nothing.
   std::string stop_reason;
 };
+
+//! What decimation reports through on_progress: faces removed so far, of those the target asks to remove.
+inline ProgressUpdate decimation_progress(std::size_t faces_before, std::size_t faces_now, std::size_t target) {
+  const std::size_t done = faces_before - faces_now;
+  const std::size_t wanted = faces_before > target ? faces_before - target : 0;
+  return {Stage::decimate, done, wanted > done ? wanted : done, faces_now};
+}
 
 }  // namespace mesh567

@@ -1,0 +1,36 @@
+#pragma once
+//! Phase 5's options and report (ALGORITHM.md §5.1, §5.6), one definition for both implementations.
+
+#include <cstddef>
+
+#include "core/phases/progress.hpp"
+
+namespace mesh567 {
+
+struct EnhanceOptions {
+  //! Each relaxation moves a vertex this fraction of the way to its neighbours' centroid, within the plane
+  //! normal to the input surface at the vertex's correspondence.
+  double speed = 0.1;
+  //! Number of relax-then-project iterations.
+  int iterations = 10;
+  //! Threads for the optimized implementation's first correspondences (§5.4) and each iteration's
+  //! proposals (§5.5), split into contiguous vertex ranges; 0 means std::thread::hardware_concurrency().
+  //! The acceptance pass stays sequential, so the result does not depend on it; the reference runs on
+  //! one thread. (Which vertices are features is the input surface's rigidity: InputSurface.)
+  unsigned threads = 0;
+  //! Told the iterations finished after each iteration.
+  ProgressCallback on_progress;
+};
+
+struct EnhanceResult {
+  std::size_t iterations = 0;
+  //! Live pipeline vertices held fixed because they are input feature vertices.
+  std::size_t fixed_vertices = 0;
+  //! (vertex, iteration) pairs in which the guard refused both the relaxed-and-projected position and the
+  //! projection of the vertex's current position, so the vertex stayed where it was.
+  std::size_t rejected_moves = 0;
+
+  friend bool operator==(const EnhanceResult&, const EnhanceResult&) = default;
+};
+
+}  // namespace mesh567

@@ -1,0 +1,32 @@
+#pragma once
+//! The input surface as decimation and enhancement use it (ALGORITHM.md §4.2, §5.2–5.3), analysed once
+//! per run and handed to both phases: its validation, its surface stars (with the nearest-vertex grid)
+//! and its feature vertices.
+
+#include <vector>
+
+#include "core/numeric/surface_stars.hpp"
+#include "core/triangle_soup.hpp"
+
+namespace mesh567 {
+
+class InputSurface {
+ public:
+  //! Analyses `soup` (it need not outlive this object). Throws std::invalid_argument naming the first
+  //! problem unless validate_input() accepts it (core/validate.hpp: what the pipeline accepts), or when
+  //! `rigidity` is not finite. O(V log V + F log F + Σ valence²).
+  InputSurface(const TriangleSoup& soup, double rigidity);
+
+  const numeric::SurfaceStars& stars() const { return stars_; }
+  const std::vector<Vec3>& positions() const { return stars_.positions(); }
+  //! feature_vertices(soup, rigidity) (core/feature_vertices.hpp): one flag per input vertex.
+  const std::vector<bool>& features() const { return features_; }
+  double rigidity() const { return rigidity_; }
+
+ private:
+  numeric::SurfaceStars stars_;
+  std::vector<bool> features_;
+  double rigidity_;
+};
+
+}  // namespace mesh567
