@@ -5,7 +5,10 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "core/canonical_triangle.hpp"
 #include "core/numeric/face_geometry.hpp"
 #include "core/numeric/star_landing.hpp"
 #include "core/numeric/surface_normals.hpp"
@@ -20,10 +23,27 @@ namespace {
 // correspondence a few, starting a thread a few tens.
 constexpr std::size_t kMinVerticesPerThread = 256;
 
-// The guard (§5.5): every face around v, with v at x and correspondence k and its other corners at
-// `current` and `correspondence`, is not degenerate, and stays upright if it was.
+// The worst shape (largest_cosine, §0.3) of the faces around v with v at x and the others at `current`.
+double worst_cosine(const HalfEdgeMesh& mesh, Index v, const Vec3& x, const std::vector<Vec3>& current) {
+  double worst = 0.0;
+  const Index first = mesh.out(v);
+  Index h = first;
+  do {
+    Triangle t{v, mesh.tip(h), mesh.opposite(h)};
+    h = mesh.rotate(h);
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    const auto at = [&](Index w) -> const Vec3& { return w == v ? x : current[w]; };
+    worst = std::max(worst, numeric::largest_cosine(at(t[0]), at(t[1]), at(t[2])));
+  } while (h != first);
+  return worst;
+}
+
+// The guard (§5.5.2): every face around v, with v at x and correspondence k and its other corners at
+// `current` and `correspondence`, is not degenerate and stays upright if it was, and the star's worst
+// angle does not get smaller.
 bool is_safe(const HalfEdgeMesh& mesh, Index v, const Vec3& x, VertexIndex k, const std::vector<Vec3>& current,
              const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals) {
+  if (worst_cosine(mesh, v, x, current) > worst_cosine(mesh, v, current[v], current)) return false;
   const Index first = mesh.out(v);
   Index h = first;
   do {
@@ -44,11 +64,99 @@ bool is_safe(const HalfEdgeMesh& mesh, Index v, const Vec3& x, VertexIndex k, co
   return true;
 }
 
+// One flip pass (§5.5.1) under the current positions and correspondences; returns the number of flips.
+class FlipPass {
+ public:
+  FlipPass(HalfEdgeMesh& mesh, const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
+           double flatness)
+      : mesh_(mesh), correspondence_(correspondence), normals_(normals), flatness_(flatness) {}
+
+  std::size_t run() {
+    valence_ = mesh_.valences();
+    std::size_t flips = 0;
+    for (const auto& [a, b] : edges_in_order()) {
+      const Index h = mesh_.find_halfedge(a, b);
+      if (h == kInvalid || !improves(h)) continue;
+      const Index x = mesh_.tail(h), y = mesh_.tip(h), o1 = mesh_.opposite(h);
+      const Index o2 = mesh_.opposite(HalfEdgeMesh::twin(h));
+      mesh_.flip(HalfEdgeMesh::edge(h));
+      --valence_[x];
+      --valence_[y];
+      ++valence_[o1];
+      ++valence_[o2];
+      ++flips;
+    }
+    return flips;
+  }
+
+ private:
+  // The vertex pairs that are edges now, ascending by (min, max).
+  std::vector<std::pair<Index, Index>> edges_in_order() const {
+    std::vector<std::pair<Index, Index>> order;
+    order.reserve(mesh_.live_edges());
+    std::vector<Index> larger;
+    for (Index a = 0; a < mesh_.vertex_slots(); ++a) {
+      if (!mesh_.vertex_live(a)) continue;
+      larger.clear();
+      const Index first = mesh_.out(a);
+      Index g = first;
+      do {
+        if (mesh_.tip(g) > a) larger.push_back(mesh_.tip(g));
+        g = mesh_.rotate(g);
+      } while (g != first);
+      std::sort(larger.begin(), larger.end());
+      for (const Index b : larger) order.emplace_back(a, b);
+    }
+    return order;
+  }
+
+  struct Face {
+    std::array<Vec3, 3> p;
+    Triangle t;
+  };
+  Face face(Index a, Index b, Index c) const {
+    const Triangle t = canonical(Triangle{a, b, c});
+    return {{mesh_.position(t[0]), mesh_.position(t[1]), mesh_.position(t[2])}, t};
+  }
+  static Vec3 normal(const Face& f) { return numeric::unit_normal(f.p[0], f.p[1], f.p[2]); }
+  static double shape(const Face& f) { return numeric::largest_cosine(f.p[0], f.p[1], f.p[2]); }
+  bool upright(const Face& f) const {
+    const Vec3 direction = (normals_[correspondence_[f.t[0]]] + normals_[correspondence_[f.t[1]]]) +
+                           normals_[correspondence_[f.t[2]]];
+    return numeric::faces_along(f.p[0], f.p[1], f.p[2], direction);
+  }
+
+  // Rules 1-6 of §5.5.1 for the edge of h = x -> y.
+  bool improves(Index h) const {
+    const Index x = mesh_.tail(h), y = mesh_.tip(h), o1 = mesh_.opposite(h);
+    const Index o2 = mesh_.opposite(HalfEdgeMesh::twin(h));
+    if (valence_[x] < 6 || valence_[y] < 6 || valence_[o1] > 6 || valence_[o2] > 6) return false;
+    if (mesh_.find_halfedge(o1, o2) != kInvalid) return false;
+    const Face f1 = face(x, y, o1), f2 = face(y, x, o2), g1 = face(o2, y, o1), g2 = face(o1, x, o2);
+    if (numeric::is_degenerate(g1.p[0], g1.p[1], g1.p[2]) || numeric::is_degenerate(g2.p[0], g2.p[1], g2.p[2])) {
+      return false;
+    }
+    const Vec3 n1 = normal(f1), n2 = normal(f2), m1 = normal(g1), m2 = normal(g2);
+    if (!(dot(n1, n2) >= flatness_)) return false;
+    for (const Vec3& m : {m1, m2}) {
+      if (!(dot(m, n1) >= flatness_) || !(dot(m, n2) >= flatness_)) return false;
+    }
+    if (!upright(g1) || !upright(g2)) return false;
+    return std::max(shape(g1), shape(g2)) < std::max(shape(f1), shape(f2));
+  }
+
+  HalfEdgeMesh& mesh_;
+  const std::vector<VertexIndex>& correspondence_;
+  const std::vector<Vec3>& normals_;
+  double flatness_;
+  std::vector<Index> valence_;
+};
+
 }  // namespace
 
 EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, const EnhanceOptions& options) {
-  if (!std::isfinite(options.speed) || options.iterations < 0) {
-    throw std::invalid_argument("enhance: speed must be finite and iterations non-negative");
+  if (!std::isfinite(options.speed) || !std::isfinite(options.flip_flatness) || options.iterations < 0) {
+    throw std::invalid_argument("enhance: speed and flip_flatness must be finite and iterations non-negative");
   }
   const std::vector<bool>& input_feature = input_surface.features();
   const Index slots = mesh.vertex_slots();
@@ -82,7 +190,9 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
   std::vector<Vec3> proposed(slots);
   std::vector<VertexIndex> proposed_correspondence(slots, 0);
   const std::size_t live_faces = mesh.live_faces();
+  FlipPass flip_pass(mesh, correspondence, normals, options.flip_flatness);
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
+    result.flips += flip_pass.run();
     start = mesh.positions();
     parallel_for(slots, options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
       std::vector<Index> ring;
@@ -130,6 +240,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
       options.on_progress({Stage::enhance, result.iterations, static_cast<std::size_t>(options.iterations), live_faces});
     }
   }
+  if (options.iterations > 0) result.flips += flip_pass.run();
   return result;
 }
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/canonical_triangle.hpp"
 #include "core/numeric/face_geometry.hpp"
@@ -18,16 +20,36 @@ namespace {
 
 using VH = Mesh::VertexHandle;
 
-//! The guard (ALGORITHM.md 5.5): every face around v, with v at x and correspondence k and its other
-//! corners at `current` and `correspondence`, is not degenerate, and stays upright if it was.
+Triangle corners(const Mesh& mesh, Mesh::FaceHandle f) {
+  Triangle t{};
+  std::size_t corner = 0;
+  for (const VH w : mesh.fv_range(f)) t[corner++] = static_cast<VertexIndex>(w.idx());
+  return canonical(t);
+}
+
+//! The largest largest_cosine (ALGORITHM.md 0.3) of the faces around v, with v at x and the others at
+//! `current`: the cosine of the smallest angle in v's star.
+double worst_cosine(const Mesh& mesh, VH v, const Vec3& x, const std::vector<Vec3>& current) {
+  const VertexIndex moved = static_cast<VertexIndex>(v.idx());
+  double worst = 0.0;
+  for (const Mesh::FaceHandle f : mesh.vf_range(v)) {
+    const Triangle t = corners(mesh, f);
+    std::array<Vec3, 3> p{};
+    for (std::size_t i = 0; i < 3; ++i) p[i] = t[i] == moved ? x : current[t[i]];
+    worst = std::max(worst, numeric::largest_cosine(p[0], p[1], p[2]));
+  }
+  return worst;
+}
+
+//! The guard (ALGORITHM.md 5.5.2): every face around v, with v at x and correspondence k and its other
+//! corners at `current` and `correspondence`, is not degenerate and stays upright if it was, and the
+//! smallest angle of v's star does not get smaller.
 bool is_safe(const Mesh& mesh, VH v, const Vec3& x, VertexIndex k, const std::vector<Vec3>& current,
              const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals) {
   const VertexIndex moved = static_cast<VertexIndex>(v.idx());
+  if (worst_cosine(mesh, v, x, current) > worst_cosine(mesh, v, current[moved], current)) return false;
   for (const Mesh::FaceHandle f : mesh.vf_range(v)) {
-    Triangle t{};
-    std::size_t corner = 0;
-    for (const VH w : mesh.fv_range(f)) t[corner++] = static_cast<VertexIndex>(w.idx());
-    t = canonical(t);
+    const Triangle t = corners(mesh, f);
     std::array<Vec3, 3> after{};
     for (std::size_t i = 0; i < 3; ++i) after[i] = t[i] == moved ? x : current[t[i]];
     if (numeric::is_degenerate(after[0], after[1], after[2])) return false;
@@ -42,11 +64,84 @@ bool is_safe(const Mesh& mesh, VH v, const Vec3& x, VertexIndex k, const std::ve
   return true;
 }
 
+//! Whether face t, canonical corners at their current positions, faces along the sum of its corners'
+//! input normals (upright, ALGORITHM.md 5.4).
+bool upright(const Mesh& mesh, Triangle t, const std::vector<VertexIndex>& correspondence,
+             const std::vector<Vec3>& normals) {
+  t = canonical(t);
+  const Vec3 direction =
+      (normals[correspondence[t[0]]] + normals[correspondence[t[1]]]) + normals[correspondence[t[2]]];
+  return numeric::faces_along(to_vec3(mesh.point(VH(static_cast<int>(t[0])))),
+                              to_vec3(mesh.point(VH(static_cast<int>(t[1])))),
+                              to_vec3(mesh.point(VH(static_cast<int>(t[2])))), direction);
+}
+
+struct FaceShape {
+  Vec3 normal;
+  double largest_cosine = 0.0;
+  bool degenerate = false;
+};
+
+FaceShape shape(const Mesh& mesh, const Triangle& face) {
+  const Triangle t = canonical(face);
+  const Vec3 p0 = to_vec3(mesh.point(VH(static_cast<int>(t[0]))));
+  const Vec3 p1 = to_vec3(mesh.point(VH(static_cast<int>(t[1]))));
+  const Vec3 p2 = to_vec3(mesh.point(VH(static_cast<int>(t[2]))));
+  return {numeric::unit_normal(p0, p1, p2), numeric::largest_cosine(p0, p1, p2), numeric::is_degenerate(p0, p1, p2)};
+}
+
+//! ALGORITHM.md 5.5.1 rules 1-6 for edge (x, y) with faces (x, y, o1) and (y, x, o2).
+bool flip_improves(const Mesh& mesh, VertexIndex x, VertexIndex y, VertexIndex o1, VertexIndex o2,
+                   const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
+                   double flatness) {
+  const auto valence = [&](VertexIndex v) { return mesh.valence(VH(static_cast<int>(v))); };
+  if (valence(x) < 6 || valence(y) < 6 || valence(o1) > 6 || valence(o2) > 6) return false;
+  if (mesh.find_halfedge(VH(static_cast<int>(o1)), VH(static_cast<int>(o2))).is_valid()) return false;
+  const FaceShape f1 = shape(mesh, {x, y, o1});
+  const FaceShape f2 = shape(mesh, {y, x, o2});
+  const FaceShape g1 = shape(mesh, {o2, y, o1});
+  const FaceShape g2 = shape(mesh, {o1, x, o2});
+  if (g1.degenerate || g2.degenerate) return false;
+  if (!(dot(f1.normal, f2.normal) >= flatness)) return false;
+  for (const FaceShape* g : {&g1, &g2}) {
+    if (!(dot(g->normal, f1.normal) >= flatness) || !(dot(g->normal, f2.normal) >= flatness)) return false;
+  }
+  if (!upright(mesh, {o2, y, o1}, correspondence, normals) || !upright(mesh, {o1, x, o2}, correspondence, normals)) {
+    return false;
+  }
+  return std::max(g1.largest_cosine, g2.largest_cosine) < std::max(f1.largest_cosine, f2.largest_cosine);
+}
+
+//! One flip pass (ALGORITHM.md 5.5.1): the vertex pairs that are edges at its start, ascending by
+//! (min, max); returns the number of flips.
+std::size_t flip_pass(Mesh& mesh, const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
+                      double flatness) {
+  std::vector<std::pair<VertexIndex, VertexIndex>> pairs;
+  for (const Mesh::EdgeHandle e : mesh.edges()) {
+    const auto a = static_cast<VertexIndex>(mesh.from_vertex_handle(mesh.halfedge_handle(e, 0)).idx());
+    const auto b = static_cast<VertexIndex>(mesh.to_vertex_handle(mesh.halfedge_handle(e, 0)).idx());
+    pairs.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::size_t flips = 0;
+  for (const auto& [a, b] : pairs) {
+    const Mesh::HalfedgeHandle h = mesh.find_halfedge(VH(static_cast<int>(a)), VH(static_cast<int>(b)));
+    if (!h.is_valid()) continue;
+    const auto o1 = static_cast<VertexIndex>(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)).idx());
+    const Mesh::HalfedgeHandle t = mesh.opposite_halfedge_handle(h);
+    const auto o2 = static_cast<VertexIndex>(mesh.to_vertex_handle(mesh.next_halfedge_handle(t)).idx());
+    if (!flip_improves(mesh, a, b, o1, o2, correspondence, normals, flatness)) continue;
+    mesh.flip(mesh.edge_handle(h));
+    ++flips;
+  }
+  return flips;
+}
+
 }  // namespace
 
 EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const EnhanceOptions& options) {
-  if (!std::isfinite(options.speed) || options.iterations < 0) {
-    throw std::invalid_argument("enhance: speed must be finite and iterations non-negative");
+  if (!std::isfinite(options.speed) || !std::isfinite(options.flip_flatness) || options.iterations < 0) {
+    throw std::invalid_argument("enhance: speed and flip_flatness must be finite and iterations non-negative");
   }
   const std::vector<bool>& input_feature = input_surface.features();
   const std::size_t slots = mesh.n_vertices();
@@ -82,6 +177,7 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
   std::size_t live_faces = 0;
   for ([[maybe_unused]] const Mesh::FaceHandle f : mesh.faces()) ++live_faces;
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
+    result.flips += flip_pass(mesh, correspondence, normals, options.flip_flatness);
     for (const VH v : mesh.vertices()) start[static_cast<std::size_t>(v.idx())] = to_vec3(mesh.point(v));
     for (const VH v : mesh.vertices()) {
       const std::size_t i = static_cast<std::size_t>(v.idx());
@@ -126,6 +222,7 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
       options.on_progress({Stage::enhance, result.iterations, static_cast<std::size_t>(options.iterations), live_faces});
     }
   }
+  if (options.iterations > 0) result.flips += flip_pass(mesh, correspondence, normals, options.flip_flatness);
   return result;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-//! Phase 5 of the pipeline: tangential Laplacian relaxation with back-projection onto the input surface,
-//! guarded so that no face turns to face into the surface, feature vertices held fixed (ALGORITHM.md,
-//! section 5, is the normative text). Connectivity never changes.
+//! Phase 5 of the pipeline: valence-safe, angle-raising edge flips interleaved with tangential Laplacian
+//! relaxation and back-projection onto the input surface, guarded so that no face turns to face into the
+//! surface and no star's smallest angle shrinks, feature vertices held fixed (ALGORITHM.md, section 5, is
+//! the normative text).
 
 #include "core/phases/enhance.hpp"
 #include "core/phases/input_surface.hpp"
@@ -17,17 +18,21 @@ using mesh567::EnhanceResult;
 //! conversion phases keep input vertex i as vertex i at its input position, and decimation keeps it
 //! there when it is pinned (DecimateOptions::pinned). Every vertex has a correspondence, an input vertex
 //! whose star it lies on; a face is upright when it faces along the sum of its corners' input vertex
-//! normals there (ALGORITHM.md 5.4). Each iteration proposes every move from the state at its start,
-//! then accepts them in ascending vertex index under a guard (5.5): a move that would make a face around
-//! the vertex degenerate (face_geometry.hpp) or an upright one reversed is replaced by the projection of
-//! the vertex's current position, or refused (counted in rejected_moves).
-//! Guarantees: the face list is unchanged; feature vertices are bitwise unmoved; no accepted move makes
-//! a face degenerate, hence a mesh that validate() accepts stays valid; the number of reversed faces
-//! never increases (so a mesh with none keeps none). A vertex that ever moved lies on an input triangle
+//! normals there (ALGORITHM.md 5.4). Each iteration first flips, in ascending vertex-pair order, every
+//! edge whose flip keeps all valences in 5..7, stays flat and upright and raises the smaller minimum angle
+//! of its two faces (5.5.1; one more pass follows the last iteration); then it proposes every move from
+//! the state at its start and accepts them in ascending vertex index under a guard (5.5.2): a move that
+//! would make a face around the vertex degenerate (face_geometry.hpp) or an upright one reversed, or the
+//! star's smallest angle smaller, is replaced by the projection of the vertex's current position, or
+//! refused (counted in rejected_moves).
+//! Guarantees: the vertex set and face count are kept and only flips change the face list, so a 5-6-7
+//! mesh stays 5-6-7 with the same genus; feature vertices are bitwise unmoved; no accepted move or flip
+//! makes a face degenerate, hence a mesh that validate() accepts stays valid; the number of reversed
+//! faces never increases (so a mesh with none keeps none). A vertex that ever moved lies on an input triangle
 //! (up to the rounding of the closest-point formula); one whose moves were all refused keeps its position.
-//! Throws std::invalid_argument when a feature vertex is not at its input position, speed is not finite
-//! or iterations is negative (the input surface was validated when it was analysed).
-//! O(V log V) to find the first correspondences, then O(V) per iteration.
+//! Throws std::invalid_argument when a feature vertex is not at its input position, speed or
+//! flip_flatness is not finite or iterations is negative (the input surface was validated when it was analysed).
+//! O(V log V) to find the first correspondences, then O(V log V) per iteration (the flip pass sorts the edges).
 EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const EnhanceOptions& options = {});
 
 }  // namespace mesh567::reference

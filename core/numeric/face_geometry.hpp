@@ -19,6 +19,11 @@ Vec3 unit_normal(const Vec3& p0, const Vec3& p1, const Vec3& p2);
 //! |n| / l is about the sine of the smallest angle, so the test does not depend on the mesh's scale.
 bool is_degenerate(const Vec3& p0, const Vec3& p1, const Vec3& p2);
 
+//! The cosine of the face's smallest angle: 1 when is_degenerate, otherwise the largest of the corner
+//! cosines dot(u, v) / sqrt(dot(u, u) * dot(v, v)), u = p[i+1] - p[i] and v = p[i+2] - p[i], taken as
+//! max(max(c0, c1), c2). Smaller is better shaped; 0.5 for an equilateral face (ALGORITHM.md 0.3).
+double largest_cosine(const Vec3& p0, const Vec3& p1, const Vec3& p2);
+
 //! The sine bound of is_degenerate.
 inline constexpr double kDegenerateSine = 1e-6;
 
