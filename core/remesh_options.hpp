@@ -30,7 +30,7 @@ struct RemeshOptions {
   std::optional<Stage> stop_after;
   //! High-valence removal: weight of a new vertex's own position in its relaxation.
   double alpha = 50.0;
-  //! Decimation: minimum dot product of unit face normals around a flipped edge.
+  //! Decimation and enhancement: minimum dot product of unit face normals around a flipped edge.
   double flip_flatness = 0.9;
   //! Decimation: two feature vertices may merge along a crease when the merged quadric at one of them is
   //! at most this times their squared distance (ALGORITHM.md 4.3 rule 3); 0 keeps every feature vertex.

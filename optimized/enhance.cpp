@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -39,11 +40,9 @@ double worst_cosine(const HalfEdgeMesh& mesh, Index v, const Vec3& x, const std:
 }
 
 // The guard (§5.5.2): every face around v, with v at x and correspondence k and its other corners at
-// `current` and `correspondence`, is not degenerate and stays upright if it was, and the star's worst
-// angle does not get smaller.
+// `current` and `correspondence`, is not degenerate and stays upright if it was.
 bool is_safe(const HalfEdgeMesh& mesh, Index v, const Vec3& x, VertexIndex k, const std::vector<Vec3>& current,
              const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals) {
-  if (worst_cosine(mesh, v, x, current) > worst_cosine(mesh, v, current[v], current)) return false;
   const Index first = mesh.out(v);
   Index h = first;
   do {
@@ -74,7 +73,10 @@ class FlipPass {
   std::size_t run() {
     valence_ = mesh_.valences();
     std::size_t flips = 0;
-    for (const auto& [a, b] : edges_in_order()) {
+    edges_in_order();
+    for (const auto& [a, b] : order_) {
+      // Rule 1 for the endpoints first: it rules out most pairs without looking the edge up.
+      if (valence_[a] < 6 || valence_[b] < 6) continue;
       const Index h = mesh_.find_halfedge(a, b);
       if (h == kInvalid || !improves(h)) continue;
       const Index x = mesh_.tail(h), y = mesh_.tip(h), o1 = mesh_.opposite(h);
@@ -90,24 +92,21 @@ class FlipPass {
   }
 
  private:
-  // The vertex pairs that are edges now, ascending by (min, max).
-  std::vector<std::pair<Index, Index>> edges_in_order() const {
-    std::vector<std::pair<Index, Index>> order;
-    order.reserve(mesh_.live_edges());
-    std::vector<Index> larger;
+  // order_ := the vertex pairs that are edges now, ascending by (min, max).
+  void edges_in_order() {
+    order_.clear();
+    order_.reserve(mesh_.live_edges());
     for (Index a = 0; a < mesh_.vertex_slots(); ++a) {
       if (!mesh_.vertex_live(a)) continue;
-      larger.clear();
+      const std::size_t begin = order_.size();
       const Index first = mesh_.out(a);
       Index g = first;
       do {
-        if (mesh_.tip(g) > a) larger.push_back(mesh_.tip(g));
+        if (mesh_.tip(g) > a) order_.emplace_back(a, mesh_.tip(g));
         g = mesh_.rotate(g);
       } while (g != first);
-      std::sort(larger.begin(), larger.end());
-      for (const Index b : larger) order.emplace_back(a, b);
+      std::sort(order_.begin() + static_cast<std::ptrdiff_t>(begin), order_.end());
     }
-    return order;
   }
 
   struct Face {
@@ -150,6 +149,7 @@ class FlipPass {
   const std::vector<Vec3>& normals_;
   double flatness_;
   std::vector<Index> valence_;
+  std::vector<std::pair<Index, Index>> order_;
 };
 
 }  // namespace
@@ -219,7 +219,8 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
     accepted = start;
     for (Index v = 0; v < slots; ++v) {
       if (!mesh.vertex_live(v) || fixed[v]) continue;
-      if (is_safe(mesh, v, proposed[v], proposed_correspondence[v], accepted, correspondence, normals)) {
+      if (is_safe(mesh, v, proposed[v], proposed_correspondence[v], accepted, correspondence, normals) &&
+          worst_cosine(mesh, v, proposed[v], accepted) <= worst_cosine(mesh, v, accepted[v], accepted)) {
         accepted[v] = proposed[v];
         correspondence[v] = proposed_correspondence[v];
         continue;

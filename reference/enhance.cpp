@@ -42,12 +42,10 @@ double worst_cosine(const Mesh& mesh, VH v, const Vec3& x, const std::vector<Vec
 }
 
 //! The guard (ALGORITHM.md 5.5.2): every face around v, with v at x and correspondence k and its other
-//! corners at `current` and `correspondence`, is not degenerate and stays upright if it was, and the
-//! smallest angle of v's star does not get smaller.
+//! corners at `current` and `correspondence`, is not degenerate and stays upright if it was.
 bool is_safe(const Mesh& mesh, VH v, const Vec3& x, VertexIndex k, const std::vector<Vec3>& current,
              const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals) {
   const VertexIndex moved = static_cast<VertexIndex>(v.idx());
-  if (worst_cosine(mesh, v, x, current) > worst_cosine(mesh, v, current[moved], current)) return false;
   for (const Mesh::FaceHandle f : mesh.vf_range(v)) {
     const Triangle t = corners(mesh, f);
     std::array<Vec3, 3> after{};
@@ -125,6 +123,7 @@ std::size_t flip_pass(Mesh& mesh, const std::vector<VertexIndex>& correspondence
   std::sort(pairs.begin(), pairs.end());
   std::size_t flips = 0;
   for (const auto& [a, b] : pairs) {
+    if (mesh.valence(VH(static_cast<int>(a))) < 6 || mesh.valence(VH(static_cast<int>(b))) < 6) continue;
     const Mesh::HalfedgeHandle h = mesh.find_halfedge(VH(static_cast<int>(a)), VH(static_cast<int>(b)));
     if (!h.is_valid()) continue;
     const auto o1 = static_cast<VertexIndex>(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)).idx());
@@ -198,7 +197,9 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
     for (const VH v : mesh.vertices()) {
       const std::size_t i = static_cast<std::size_t>(v.idx());
       if (fixed[i]) continue;
-      if (is_safe(mesh, v, proposed[i], proposed_correspondence[i], accepted, correspondence, normals)) {
+      // The relaxed move must also keep the star's smallest angle (5.5.2); the fallback below need not.
+      if (is_safe(mesh, v, proposed[i], proposed_correspondence[i], accepted, correspondence, normals) &&
+          worst_cosine(mesh, v, proposed[i], accepted) <= worst_cosine(mesh, v, accepted[i], accepted)) {
         accepted[i] = proposed[i];
         correspondence[i] = proposed_correspondence[i];
         continue;

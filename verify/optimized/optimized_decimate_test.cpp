@@ -165,13 +165,15 @@ RC_GTEST_PROP(OptimizedEnhancement, MatchesReference, ()) {
 
   EnhanceOptions options;
   options.iterations = *rc::gen::inRange(0, 12);
-  options.speed = *rc::gen::element(0.1, 0.5, 1.0);
+  options.speed = *rc::gen::element(0.1, 0.3, 0.5, 1.0);
+  options.flip_flatness = *rc::gen::element(0.5, 0.9, 0.99);
   const InputSurface surface(s.input, 0.15);
   const EnhanceResult rr = reference::enhance(ref, surface, options);
   const EnhanceResult orr = enhance(opt, surface, options);
   RC_ASSERT(verify::first_difference(opt.to_soup(), reference::to_soup(ref)) == "");
   RC_ASSERT(orr == rr);
   RC_CLASSIFY(orr.rejected_moves > 0, "some move rejected by the guard");
+  RC_CLASSIFY(orr.flips > 0, "some edge flipped");
 }
 
 }  // namespace

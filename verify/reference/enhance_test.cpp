@@ -1,8 +1,10 @@
-// Geometry enhancement: connectivity is untouched, feature vertices stay where they are, afterwards every
+// Geometry enhancement: only flips change the connectivity, and they keep the vertex set, the face
+// count, the genus and every valence in 5..7; feature vertices stay where they are, afterwards every
 // vertex lies on the input surface (checked by brute force over all input triangles), the guard keeps
-// every face from collapsing, and no iteration adds a face reversed against the input's normals. The
-// pipeline properties run the whole reference pipeline (conversion, pinned decimation, enhancement) and
-// recompute every iteration from the formulas of ALGORITHM.md 5.4-5.5, bit for bit.
+// every face from collapsing, and no flip pass or iteration adds a face reversed against the input's
+// normals. The pipeline properties run the whole reference pipeline (conversion, pinned decimation,
+// enhancement) and recompute every flip pass and iteration from the formulas of ALGORITHM.md 5.4-5.5,
+// bit for bit.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
@@ -39,14 +41,34 @@ double mean_edge_length(const TriangleSoup& soup) {
   return sum / static_cast<double>(3 * soup.triangles.size());
 }
 
-//! Everything enhancement promises about positions (ALGORITHM.md 5.6), for a mesh whose vertex i < input
-//! size was input vertex i: the face list is kept, features are unmoved, and every other vertex lies on
+std::vector<std::size_t> valences(const TriangleSoup& soup) {
+  std::vector<std::set<VertexIndex>> ring(soup.positions.size());
+  for (const Triangle& t : soup.triangles) {
+    for (std::size_t k = 0; k < 3; ++k) ring[t[k]].insert({t[(k + 1) % 3], t[(k + 2) % 3]});
+  }
+  std::vector<std::size_t> out;
+  for (const auto& r : ring) out.push_back(r.size());
+  return out;
+}
+
+bool is_567(const TriangleSoup& soup) {
+  const std::vector<std::size_t> d = valences(soup);
+  return std::all_of(d.begin(), d.end(), [](std::size_t v) { return v >= 5 && v <= 7; });
+}
+
+//! Everything enhancement promises about positions and connectivity (ALGORITHM.md 5.6), for a mesh whose
+//! vertex i < input size was input vertex i: vertices and face count are kept, the face list changes only
+//! when something flipped, a 5-6-7 mesh stays 5-6-7, features are unmoved, and every other vertex lies on
 //! the input surface unless the guard refused all its moves, which leaves it bitwise where it was.
-//! Returns how many vertices were left off the surface.
+//! (validate() of `after` is checked by the callers: with the same V and F, a closed manifold keeps its
+//! Euler characteristic.) Returns how many vertices were left off the surface.
 std::size_t check_enhanced(const TriangleSoup& before, const TriangleSoup& after, const TriangleSoup& input,
                            const std::vector<Mesh::VertexHandle>& live, const std::vector<bool>& feature,
                            const EnhanceResult& result) {
-  RC_ASSERT(after.triangles == before.triangles);
+  RC_ASSERT(after.positions.size() == before.positions.size());
+  RC_ASSERT(after.triangles.size() == before.triangles.size());
+  if (result.flips == 0) RC_ASSERT(after.triangles == before.triangles);
+  if (is_567(before)) RC_ASSERT(is_567(after));
   const double tolerance = 1e-9 * bounding_box_diagonal(input);
   std::size_t off_surface = 0;
   for (std::size_t k = 0; k < after.positions.size(); ++k) {
@@ -107,9 +129,25 @@ RC_GTEST_PROP(Enhance, JitteredMeshReturnsOntoTheSurface, ()) {
 //! `reversed` holds the number of reversed faces (5.4) before the first iteration and after each one.
 struct Recomputed {
   std::vector<Vec3> positions;
+  std::vector<Triangle> triangles;  // canonical, sorted
+  std::vector<std::vector<Triangle>> moved_on;  // the faces while each iteration's moves were accepted
   std::size_t rejected_moves = 0;
+  std::size_t flips = 0;
   std::vector<std::size_t> reversed;
 };
+
+//! ALGORITHM.md 0.3's largest cosine, written out again.
+double largest_cosine_by_the_formula(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
+  if (numeric::is_degenerate(p0, p1, p2)) return 1.0;
+  const std::array<Vec3, 3> p{p0, p1, p2};
+  double largest = -2.0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Vec3 u = p[(i + 1) % 3] - p[i];
+    const Vec3 v = p[(i + 2) % 3] - p[i];
+    largest = std::max(largest, dot(u, v) / std::sqrt(dot(u, u) * dot(v, v)));
+  }
+  return largest;
+}
 
 Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<bool>& fixed, const TriangleSoup& input,
                                    const std::vector<VertexIndex>& input_index, const EnhanceOptions& options) {
@@ -141,14 +179,32 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
     if (norm(sum) > 0.0) normal[j] = sum / norm(sum);
   }
   const std::size_t n = mesh.positions.size();
+  // The connectivity as directed edges: (a, b) -> c for every face (a, b, c), in orientation order.
+  std::map<std::pair<VertexIndex, VertexIndex>, VertexIndex> third;
+  for (const Triangle& t : mesh.triangles) {
+    for (std::size_t k = 0; k < 3; ++k) third[{t[k], t[(k + 1) % 3]}] = t[(k + 2) % 3];
+  }
   std::vector<std::set<VertexIndex>> ring(n);
   std::vector<std::vector<Triangle>> faces_around(n);
-  for (const Triangle& t : mesh.triangles) {
-    for (std::size_t k = 0; k < 3; ++k) {
-      ring[t[k]].insert({t[(k + 1) % 3], t[(k + 2) % 3]});
-      faces_around[t[k]].push_back(canonical(t));
+  std::vector<Triangle> triangles;
+  const auto rebuild = [&] {
+    triangles.clear();
+    for (const auto& [edge, c] : third) {
+      if (edge.first < edge.second && edge.first < c) triangles.push_back({edge.first, edge.second, c});
     }
-  }
+    std::sort(triangles.begin(), triangles.end());
+    for (std::size_t v = 0; v < n; ++v) {
+      ring[v].clear();
+      faces_around[v].clear();
+    }
+    for (const Triangle& t : triangles) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        ring[t[k]].insert({t[(k + 1) % 3], t[(k + 2) % 3]});
+        faces_around[t[k]].push_back(t);
+      }
+    }
+  };
+  rebuild();
   struct Landing {
     Vec3 point;
     double d2 = std::numeric_limits<double>::infinity();
@@ -177,19 +233,22 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
     const Vec3 direction = (normal[c[t[0]]] + normal[c[t[1]]]) + normal[c[t[2]]];
     return dot(cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]), direction) > 0.0;
   };
-  const auto count_reversed = [&](const std::vector<Vec3>& p) {
-    return static_cast<std::size_t>(std::count_if(mesh.triangles.begin(), mesh.triangles.end(),
-                                                  [&](const Triangle& t) { return !upright(canonical(t), p); }));
+  const auto worst_cosine = [&](std::size_t v, const std::vector<Vec3>& q) {
+    double worst = 0.0;
+    for (const Triangle& t : faces_around[v]) worst = std::max(worst, largest_cosine_by_the_formula(q[t[0]], q[t[1]], q[t[2]]));
+    return worst;
   };
-  // Evaluates the candidate by trying it: v at x with correspondence k, then restores v.
-  const auto safe = [&](std::size_t v, const Vec3& x, VertexIndex k, std::vector<Vec3>& q) {
+  // Evaluates the candidate by trying it: v at x with correspondence k, then restores v; the angle rule
+  // applies to the relaxed proposal only.
+  const auto safe = [&](std::size_t v, const Vec3& x, VertexIndex k, std::vector<Vec3>& q, bool keep_angles) {
     const Vec3 position = q[v];
     const VertexIndex correspondence = c[v];
     std::vector<bool> was_upright;
     for (const Triangle& t : faces_around[v]) was_upright.push_back(upright(t, q));
+    const double worst_before = worst_cosine(v, q);
     q[v] = x;
     c[v] = k;
-    bool ok = true;
+    bool ok = !keep_angles || worst_cosine(v, q) <= worst_before;
     for (std::size_t f = 0; f < faces_around[v].size(); ++f) {
       const Triangle& t = faces_around[v][f];
       if (numeric::is_degenerate(q[t[0]], q[t[1]], q[t[2]]) || (was_upright[f] && !upright(t, q))) ok = false;
@@ -197,6 +256,57 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
     q[v] = position;
     c[v] = correspondence;
     return ok;
+  };
+  // 5.5.1 on the directed-edge map.
+  const auto flip_pass = [&](const std::vector<Vec3>& p) {
+    std::vector<std::pair<VertexIndex, VertexIndex>> pairs;
+    for (const auto& [edge, unused] : third) {
+      if (edge.first < edge.second) pairs.push_back(edge);
+    }
+    std::vector<std::size_t> valence(n);
+    for (std::size_t v = 0; v < n; ++v) valence[v] = ring[v].size();
+    std::size_t flips = 0;
+    for (const auto& [x, y] : pairs) {
+      if (!third.contains({x, y})) continue;
+      const VertexIndex o1 = third.at({x, y});
+      const VertexIndex o2 = third.at({y, x});
+      if (valence[x] < 6 || valence[y] < 6 || valence[o1] > 6 || valence[o2] > 6) continue;
+      if (third.contains({o1, o2}) || third.contains({o2, o1})) continue;
+      const std::array<Triangle, 4> faces{canonical({x, y, o1}), canonical({y, x, o2}), canonical({o2, y, o1}),
+                                          canonical({o1, x, o2})};
+      std::array<Vec3, 4> unit{};
+      std::array<double, 4> cosine{};
+      for (std::size_t f = 0; f < 4; ++f) {
+        const Triangle& t = faces[f];
+        const Vec3 area = cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]);
+        if (norm(area) > 0.0) unit[f] = area / norm(area);
+        cosine[f] = largest_cosine_by_the_formula(p[t[0]], p[t[1]], p[t[2]]);
+      }
+      const auto degenerate = [&](const Triangle& t) { return numeric::is_degenerate(p[t[0]], p[t[1]], p[t[2]]); };
+      if (degenerate(faces[2]) || degenerate(faces[3])) continue;
+      const double beta = options.flip_flatness;
+      if (!(dot(unit[0], unit[1]) >= beta)) continue;
+      if (!(dot(unit[2], unit[0]) >= beta && dot(unit[2], unit[1]) >= beta && dot(unit[3], unit[0]) >= beta &&
+            dot(unit[3], unit[1]) >= beta)) {
+        continue;
+      }
+      if (!upright(faces[2], p) || !upright(faces[3], p)) continue;
+      if (!(std::max(cosine[2], cosine[3]) < std::max(cosine[0], cosine[1]))) continue;
+      for (const auto& e : {std::pair{x, y}, {y, o1}, {o1, x}, {y, x}, {x, o2}, {o2, y}}) third.erase(e);
+      third[{o2, y}] = o1;
+      third[{y, o1}] = o2;
+      third[{o1, o2}] = y;
+      third[{o1, x}] = o2;
+      third[{x, o2}] = o1;
+      third[{o2, o1}] = x;
+      --valence[x];
+      --valence[y];
+      ++valence[o1];
+      ++valence[o2];
+      ++flips;
+    }
+    rebuild();
+    return flips;
   };
 
   for (std::size_t v = 0; v < n; ++v) {
@@ -220,9 +330,16 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
     }
     c[v] = best.corner;
   }
-  Recomputed out{mesh.positions, 0, {}};
-  out.reversed.push_back(count_reversed(out.positions));
+  Recomputed out{mesh.positions, {}, {}, 0, 0, {}};
+  const auto count_reversed_now = [&](const std::vector<Vec3>& p) {
+    return static_cast<std::size_t>(std::count_if(triangles.begin(), triangles.end(),
+                                                  [&](const Triangle& t) { return !upright(t, p); }));
+  };
+  out.reversed.push_back(count_reversed_now(out.positions));
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
+    out.flips += flip_pass(out.positions);
+    out.reversed.push_back(count_reversed_now(out.positions));
+    out.moved_on.push_back(triangles);
     const std::vector<Vec3> p = out.positions;
     std::vector<Landing> proposed(n);
     for (std::size_t v = 0; v < n; ++v) {
@@ -237,21 +354,26 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
     std::vector<Vec3>& q = out.positions;
     for (std::size_t v = 0; v < n; ++v) {
       if (fixed[v]) continue;
-      if (safe(v, proposed[v].point, proposed[v].corner, q)) {
+      if (safe(v, proposed[v].point, proposed[v].corner, q, true)) {
         q[v] = proposed[v].point;
         c[v] = proposed[v].corner;
         continue;
       }
       const Landing fallback = land(q[v], c[v]);
-      if (safe(v, fallback.point, fallback.corner, q)) {
+      if (safe(v, fallback.point, fallback.corner, q, false)) {
         q[v] = fallback.point;
         c[v] = fallback.corner;
       } else {
         ++out.rejected_moves;
       }
     }
-    out.reversed.push_back(count_reversed(out.positions));
+    out.reversed.push_back(count_reversed_now(out.positions));
   }
+  if (options.iterations > 0) {
+    out.flips += flip_pass(out.positions);
+    out.reversed.push_back(count_reversed_now(out.positions));
+  }
+  out.triangles = triangles;
   return out;
 }
 
@@ -302,19 +424,6 @@ EnhanceResult check_pipeline(const TriangleSoup& input) {
     if (numeric::is_degenerate(before.positions[t[0]], before.positions[t[1]], before.positions[t[2]])) continue;
     RC_ASSERT(!numeric::is_degenerate(after.positions[t[0]], after.positions[t[1]], after.positions[t[2]]));
   }
-  // A run of k iterations is the first k iterations of a longer one.
-  std::vector<Vec3> previous = before.positions;
-  for (int k = 1; k <= EnhanceOptions{}.iterations; ++k) {
-    Mesh prefix = decimated;
-    EnhanceOptions options;
-    options.iterations = k;
-    enhance(prefix, surface, options);
-    const std::vector<Vec3> current = to_soup(prefix).positions;
-    check_single_moves(previous, current, after.triangles);
-    previous = current;
-  }
-  RC_ASSERT(previous == after.positions);
-
   std::vector<bool> fixed(live.size());
   std::vector<VertexIndex> input_index(live.size());
   for (std::size_t k = 0; k < live.size(); ++k) {
@@ -323,8 +432,24 @@ EnhanceResult check_pipeline(const TriangleSoup& input) {
   }
   const Recomputed recomputed = enhance_by_the_formulas(before, fixed, input, input_index, {});
   RC_ASSERT(recomputed.positions == after.positions);
+  RC_ASSERT(recomputed.triangles == after.triangles);
   RC_ASSERT(recomputed.rejected_moves == result.rejected_moves);
-  // 5.6: no iteration adds a reversed face.
+  RC_ASSERT(recomputed.flips == result.flips);
+
+  // A run of k iterations is the first k iterations of a longer one and the flip pass that starts the
+  // next (flips move nothing); the moves of iteration k ran on the faces after its flip pass.
+  TriangleSoup previous = before;
+  for (int k = 1; k <= EnhanceOptions{}.iterations; ++k) {
+    Mesh prefix = decimated;
+    EnhanceOptions options;
+    options.iterations = k;
+    enhance(prefix, surface, options);
+    const TriangleSoup current = to_soup(prefix);
+    check_single_moves(previous.positions, current.positions, recomputed.moved_on[static_cast<std::size_t>(k - 1)]);
+    previous = current;
+  }
+  RC_ASSERT(previous == after);
+  // 5.6: no flip pass and no iteration adds a reversed face.
   RC_ASSERT(std::is_sorted(recomputed.reversed.rbegin(), recomputed.reversed.rend()));
   RC_CLASSIFY(recomputed.reversed.back() < recomputed.reversed.front(), "reversed faces repaired");
   return result;
@@ -336,16 +461,19 @@ EnhanceResult check_pipeline(const TriangleSoup& input) {
 RC_GTEST_PROP(Enhance, WholePipelineOnClosedMeshesStaysValid, ()) {
   const EnhanceResult result = check_pipeline(*rc::gen::resize(25, verify::closed_mesh()));
   RC_CLASSIFY(result.rejected_moves > 0, "guard refused a move");
+  RC_CLASSIFY(result.flips > 0, "flipped");
 }
 
 RC_GTEST_PROP(Enhance, WholePipelineOnStressMeshesStaysValid, ()) {
   const EnhanceResult result = check_pipeline(*rc::gen::resize(25, verify::stress_mesh()));
   RC_CLASSIFY(result.rejected_moves > 0, "guard refused a move");
+  RC_CLASSIFY(result.flips > 0, "flipped");
 }
 
 RC_GTEST_PROP(Enhance, WholePipelineOnAnyMeshesStaysValid, ()) {
   const EnhanceResult result = check_pipeline(*rc::gen::resize(25, verify::any_mesh()));
   RC_CLASSIFY(result.rejected_moves > 0, "guard refused a move");
+  RC_CLASSIFY(result.flips > 0, "flipped");
 }
 
 RC_GTEST_PROP(Enhance, ResultDependsOnVertexIndicesAndPositionsOnly, ()) {
