@@ -11,9 +11,14 @@ option(MESH567_BUILD_BENCH "Build the bench/ benchmarks" ON)
 option(MESH567_BUILD_FUZZERS "Build libFuzzer targets (needs clang; see the 'fuzz' preset)" OFF)
 option(MESH567_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MESH567_SOAK "Run the long property-test soak instead of the default sizes" OFF)
+option(MESH567_CHECKS "Check internal invariants after every mesh mutation, throwing std::logic_error (slow)" OFF)
 
 # Both implementations must compute identical bits: no fused multiply-add contraction, no fast-math.
 add_compile_options(-ffp-contract=off -fno-fast-math)
+
+if(MESH567_CHECKS)
+  add_compile_definitions(MESH567_CHECKS)
+endif()
 
 if(MESH567_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)

@@ -112,7 +112,7 @@ HalfEdgeMesh HalfEdgeMesh::assemble(std::vector<Vec3> positions, IndexArray he_n
   mesh.live_vertices_ = live_vertices;
   mesh.live_edges_ = live_edges;
   mesh.live_faces_ = live_faces;
-  mesh.check_after_mutation("assemble");
+  mesh.check_whole("assemble");
   return mesh;
 }
 
@@ -206,12 +206,20 @@ Index HalfEdgeMesh::new_face() {
   return face_slots() - 1;
 }
 
-void HalfEdgeMesh::check_after_mutation([[maybe_unused]] const char* what) const {
-#ifndef NDEBUG
+void HalfEdgeMesh::check_whole(const char* what) const {
+  if constexpr (!kChecks) return;
   if (const std::string problem = validate(); !problem.empty()) {
     throw std::logic_error(std::string("optimized: after ") + what + ": " + problem);
   }
-#endif
+}
+
+void HalfEdgeMesh::check_after_mutation(const char* what) {
+  if constexpr (!kChecks) return;
+  // validate() is O(V + F): after every mutation of a small mesh (what tests and fuzzers make), and
+  // after the 1st, 2nd, 4th, 8th ... of a large one, so that checked runs stay O(n log n) overall.
+  ++mutations_;
+  const bool small = he_next_.size() <= kCheckEveryMutationUpTo;
+  if (small || (mutations_ & (mutations_ - 1)) == 0) check_whole(what);
 }
 
 // ---- flip ----------------------------------------------------------------------------------------------
@@ -606,7 +614,7 @@ Compaction HalfEdgeMesh::compact() {
   he_vertex_ = std::move(he_vertex);
   he_face_ = std::move(he_face);
   f_halfedge_ = std::move(f_halfedge);
-  check_after_mutation("compact");
+  check_whole("compact");
   return map;
 }
 

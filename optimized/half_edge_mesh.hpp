@@ -6,8 +6,9 @@
 //! face or edge whose anchor is kInvalid) until compact(). Vertex numbering is the contract with the
 //! reference (ALGORITHM.md §0.1): soup vertex i is vertex i, new vertices are appended.
 //!
-//! Every mutation has its legality predicate beside it and asserts it; builds without NDEBUG also run
-//! validate() after every mutation and throw std::logic_error on the first broken invariant.
+//! Every mutation has its legality predicate beside it and asserts it; builds with MESH567_CHECKS
+//! (optimized/check.hpp) also run validate() after mutations and throw std::logic_error on the first
+//! broken invariant.
 
 #include <cstdint>
 #include <span>
@@ -157,7 +158,11 @@ class HalfEdgeMesh {
                                Index live_edges, Index live_faces);
 
  private:
-  void check_after_mutation(const char* what) const;
+  //! Half-edge arrays up to this size are validated after every mutation in checked builds.
+  static constexpr std::size_t kCheckEveryMutationUpTo = std::size_t{1} << 14;
+  void check_after_mutation(const char* what);
+  //! validate() in checked builds, throwing std::logic_error naming `what` on a problem.
+  void check_whole(const char* what) const;
   Index new_edge();
   Index new_face();
 
@@ -170,6 +175,8 @@ class HalfEdgeMesh {
   Index live_vertices_ = 0;
   Index live_edges_ = 0;
   Index live_faces_ = 0;
+  //! Mutations so far, for the spacing of checked builds' validations.
+  std::uint64_t mutations_ = 0;
 };
 
 }  // namespace mesh567::optimized

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "optimized/patterns.hpp"
+#include "core/patterns/low_valence_patterns.hpp"
 
 namespace mesh567::optimized {
 namespace {
@@ -27,7 +27,7 @@ class StarRefiner {
   }
 
   //! Applies `pattern` at v; returns the link x_0 .. x_n-1, the only old vertices whose valence changes.
-  std::vector<Index> refine(Index v, const Pattern& pattern) {
+  std::vector<Index> refine(Index v, const LowValencePattern& pattern) {
     const Index start = link_start(v, pattern.n);
     const auto n = static_cast<std::size_t>(pattern.n);
     std::vector<Index> local{v};
@@ -143,8 +143,8 @@ LowValenceResult remove_low_valence(HalfEdgeMesh& mesh) {
   result.input_vertices = mesh.vertex_slots();
   // Valences of the vertices still to visit; a pattern changes only its centre's and link's.
   std::vector<Index> valence = mesh.valences();
-  const Pattern& pattern3 = valence3_pattern();
-  const Pattern& pattern4 = valence4_pattern();
+  const LowValencePattern& pattern3 = valence3_pattern();
+  const LowValencePattern& pattern4 = valence4_pattern();
   // Valences never decrease (§1.3), so at most the vertices of valence 3 or 4 now get a pattern: room
   // for all of them, so that the arrays are not copied as they grow. A pattern with k new points and t
   // triangles over a star of n faces adds k vertices, t - n faces and, Euler's formula being kept, k + t - n
@@ -153,7 +153,7 @@ LowValenceResult remove_low_valence(HalfEdgeMesh& mesh) {
   std::size_t faces = 0;
   for (Index i = 0; i < result.input_vertices; ++i) {
     if (valence[i] != 3 && valence[i] != 4) continue;
-    const Pattern& pattern = valence[i] == 3 ? pattern3 : pattern4;
+    const LowValencePattern& pattern = valence[i] == 3 ? pattern3 : pattern4;
     vertices += pattern.points.size();
     faces += pattern.triangles.size() - static_cast<std::size_t>(pattern.n);
   }

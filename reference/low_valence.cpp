@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "reference/patterns/low_valence_patterns.hpp"
+#include "core/patterns/low_valence_patterns.hpp"
 
 namespace mesh567::reference {
 namespace {

@@ -229,7 +229,7 @@ TEST(HalfEdgeMesh, ValidateReportsBrokenReferences) {
   const auto broken = [&](auto edit) {
     auto n = next, ve = vertex, fa = face, v = vh, f = fh;
     edit(n, ve, fa, v, f);
-#ifdef NDEBUG
+#ifndef MESH567_CHECKS
     return HalfEdgeMesh::assemble(good.positions(), n, ve, fa, v, f).validate();
 #else
     try {

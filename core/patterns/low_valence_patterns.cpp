@@ -1,13 +1,13 @@
-#include "reference/patterns/low_valence_patterns.hpp"
+#include "core/patterns/low_valence_patterns.hpp"
 
 #include <algorithm>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "reference/patterns/low_valence_patterns_json.hpp"
+#include "core/patterns/low_valence_patterns_json.hpp"
 
-namespace mesh567::reference {
+namespace mesh567 {
 namespace {
 
 int position_of(const std::vector<int>& cycle, int vertex) {
@@ -117,7 +117,7 @@ const LowValencePattern& pattern_named(const std::string& name) {
   for (const auto& p : patterns) {
     if (p.name == name) return p;
   }
-  throw std::logic_error("pattern " + name + " missing from reference/patterns/low_valence_patterns.json");
+  throw std::logic_error("pattern " + name + " missing from core/patterns/low_valence_patterns.json");
 }
 
 }  // namespace
@@ -125,4 +125,4 @@ const LowValencePattern& pattern_named(const std::string& name) {
 const LowValencePattern& valence3_pattern() { return pattern_named("v3_k111_new11_v5"); }
 const LowValencePattern& valence4_pattern() { return pattern_named("v4_k0111_new13_v7"); }
 
-}  // namespace mesh567::reference
+}  // namespace mesh567

@@ -14,12 +14,12 @@
 #include <utility>
 
 #include "core/exact_rational.hpp"
+#include "core/patterns/low_valence_patterns.hpp"
 #include "core/validate.hpp"
-#include "reference/patterns/low_valence_patterns.hpp"
 #include "verify/support/brute_force_counts.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
 
-namespace mesh567::reference {
+namespace mesh567 {
 namespace {
 
 using Bary = std::array<Rational, 3>;
@@ -266,7 +266,7 @@ TEST(LowValencePatterns, AppliedToClosedMeshesInEveryRotationGivesClosedManifold
 }
 
 TEST(LowValencePatterns, ProjectCopyCarriesProvenanceAndMatchesWhatTheLibraryUses) {
-  std::ifstream in(std::string(MESH567_SOURCE_DIR) + "/reference/patterns/low_valence_patterns.json");
+  std::ifstream in(std::string(MESH567_SOURCE_DIR) + "/core/patterns/low_valence_patterns.json");
   ASSERT_TRUE(in.good());
   const auto j = nlohmann::json::parse(in);
   const auto& provenance = j.at("provenance");
@@ -289,4 +289,4 @@ TEST(LowValencePatterns, ProjectCopyCarriesProvenanceAndMatchesWhatTheLibraryUse
 }
 
 }  // namespace
-}  // namespace mesh567::reference
+}  // namespace mesh567

@@ -1,6 +1,7 @@
 #pragma once
-//! The zero-error refinement patterns the low-valence phase applies, parsed from the project's copy
-//! reference/patterns/low_valence_patterns.json (embedded at build time, provenance inside the file).
+//! The zero-error refinement patterns of low-valence removal (ALGORITHM.md §1.1), parsed once for both
+//! implementations from the project's copy core/patterns/low_valence_patterns.json (embedded at build
+//! time, provenance inside the file).
 //!
 //! Local vertex numbering of a pattern with n link vertices: 0 is the centre v, 1..n are the link
 //! vertices x_0..x_{n-1} in the mesh's orientation order (sector s is the face (v, x_s, x_{s+1 mod n})),
@@ -12,7 +13,7 @@
 
 #include "core/exact_rational.hpp"
 
-namespace mesh567::reference {
+namespace mesh567 {
 
 struct PatternPoint {
   //! The sector the point lies in (for a spoke point on v–x_s: sector s, with bary[2] == 0).
@@ -44,6 +45,8 @@ struct LowValencePattern {
 //! v3_k111_new11_v5 (link gains 1,1,1; the centre ends at valence 5).
 const LowValencePattern& valence3_pattern();
 //! v4_k0111_new13_v7 (link gains 0,1,1,1 for x_0..x_3; the centre ends at valence 7).
+//! Both throw std::logic_error when the embedded file lacks the pattern or is malformed (a build defect,
+//! not an input error).
 const LowValencePattern& valence4_pattern();
 
-}  // namespace mesh567::reference
+}  // namespace mesh567
