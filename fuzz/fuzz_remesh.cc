@@ -14,7 +14,6 @@
 //  - two runs on the same input and options differ (checked for inputs that ask for it).
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -24,6 +23,7 @@
 
 #include "core/mesh_stats.hpp"
 #include "core/remesh_options.hpp"
+#include "core/same_bits.hpp"
 #include "core/validate.hpp"
 #include "fuzz/pipeline_case.hpp"
 #include "reference/remesh.hpp"
@@ -79,20 +79,6 @@ std::vector<long> sorted_genera(const mesh567::MeshStats& stats) {
   std::vector<long> genera = stats.genus_per_component;
   std::sort(genera.begin(), genera.end());
   return genera;
-}
-
-bool same_bits(const TriangleSoup& a, const TriangleSoup& b) {
-  if (a.positions.size() != b.positions.size() || a.triangles != b.triangles || a.colors != b.colors) {
-    return false;
-  }
-  for (std::size_t i = 0; i < a.positions.size(); ++i) {
-    for (const auto member : {&mesh567::Vec3::x, &mesh567::Vec3::y, &mesh567::Vec3::z}) {
-      if (std::bit_cast<std::uint64_t>(a.positions[i].*member) != std::bit_cast<std::uint64_t>(b.positions[i].*member)) {
-        return false;
-      }
-    }
-  }
-  return true;
 }
 
 //! The stages remesh runs for these options, in order.

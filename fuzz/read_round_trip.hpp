@@ -3,7 +3,6 @@
 // promises, validate, write it in each writable format and read it back, which must give the same bits.
 // Any broken promise traps, so libFuzzer (or the replay runner) reports it.
 
-#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -11,6 +10,7 @@
 #include "core/input_error.hpp"
 #include "core/io/read_mesh.hpp"
 #include "core/io/write_mesh.hpp"
+#include "core/same_bits.hpp"
 #include "core/validate.hpp"
 
 namespace mesh567::fuzz {
@@ -22,20 +22,6 @@ inline void require(bool condition) {
   if (!condition) {
     __builtin_trap();
   }
-}
-
-inline bool same_bits(const TriangleSoup& a, const TriangleSoup& b) {
-  if (a.positions.size() != b.positions.size() || a.triangles != b.triangles || a.colors != b.colors) {
-    return false;
-  }
-  for (std::size_t i = 0; i < a.positions.size(); ++i) {
-    for (const auto member : {&Vec3::x, &Vec3::y, &Vec3::z}) {
-      if (std::bit_cast<std::uint64_t>(a.positions[i].*member) != std::bit_cast<std::uint64_t>(b.positions[i].*member)) {
-        return false;
-      }
-    }
-  }
-  return true;
 }
 
 inline void check_reader_promises(const TriangleSoup& soup) {

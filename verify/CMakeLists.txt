@@ -1,4 +1,5 @@
-# verify/ mirrors the source tree: verify/core/*_test.cpp tests core/, verify/reference/ tests reference/.
+# verify/ mirrors the source tree: verify/core/*_test.cpp tests core/, verify/reference/ tests reference/,
+# verify/optimized/ tests optimized/ (with the same file names), verify/app/ the command line.
 # verify/support/ holds what the tests share (generators of closed meshes, invariants).
 include(GoogleTest)
 
@@ -27,7 +28,14 @@ endif()
 
 file(GLOB_RECURSE MESH567_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source IN LISTS MESH567_TEST_SOURCES)
+  # verify/optimized/decimate_test.cpp mirrors optimized/decimate.cpp as verify/reference/decimate_test.cpp
+  # mirrors reference/decimate.cpp: the folder keeps the two executables apart.
   get_filename_component(name ${source} NAME_WE)
+  get_filename_component(folder ${source} DIRECTORY)
+  get_filename_component(folder ${folder} NAME)
+  if(folder STREQUAL "optimized")
+    set(name optimized_${name})
+  endif()
   add_executable(${name} ${source})
   target_compile_options(${name} PRIVATE ${MESH567_WARNINGS})
   target_link_libraries(${name} PRIVATE mesh567_verify_support GTest::gtest_main)

@@ -5,21 +5,17 @@
 
 #include "core/input_error.hpp"
 #include "core/io/read_mesh.hpp"
+#include "verify/support/read_bytes.hpp"
 
 namespace mesh567 {
 namespace {
 
 ReadReport read(std::string_view text, const ReadOptions& options = {}) {
-  return read_mesh_from_bytes(text, MeshFormat::obj, "m.obj", options);
+  return verify::read_bytes(MeshFormat::obj, text, options);
 }
 
 std::string error_of(std::string_view text, const ReadOptions& options = {}) {
-  try {
-    read(text, options);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return verify::read_error(MeshFormat::obj, text, options);
 }
 
 // A unit square in z = 0, as one quad:

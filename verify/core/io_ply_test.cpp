@@ -10,21 +10,17 @@
 
 #include "core/input_error.hpp"
 #include "core/io/read_mesh.hpp"
+#include "verify/support/read_bytes.hpp"
 
 namespace mesh567 {
 namespace {
 
 ReadReport read(std::string_view bytes, const ReadOptions& options = {}) {
-  return read_mesh_from_bytes(bytes, MeshFormat::ply, "m.ply", options);
+  return verify::read_bytes(MeshFormat::ply, bytes, options);
 }
 
 std::string error_of(std::string_view bytes, const ReadOptions& options = {}) {
-  try {
-    read(bytes, options);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return verify::read_error(MeshFormat::ply, bytes, options);
 }
 
 //! Appends the value's bytes in the requested order.

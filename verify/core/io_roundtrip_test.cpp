@@ -2,12 +2,12 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include <bit>
 #include <cmath>
 #include <stdexcept>
 
 #include "core/io/read_mesh.hpp"
 #include "core/io/write_mesh.hpp"
+#include "core/same_bits.hpp"
 
 namespace mesh567 {
 namespace {
@@ -37,20 +37,6 @@ TriangleSoup random_soup() {
     }
   }
   return soup;
-}
-
-bool same_bits(const TriangleSoup& a, const TriangleSoup& b) {
-  if (!(a == b)) {
-    return false;
-  }
-  for (std::size_t i = 0; i < a.positions.size(); ++i) {
-    for (const auto member : {&Vec3::x, &Vec3::y, &Vec3::z}) {
-      if (std::bit_cast<std::uint64_t>(a.positions[i].*member) != std::bit_cast<std::uint64_t>(b.positions[i].*member)) {
-        return false;
-      }
-    }
-  }
-  return true;
 }
 
 void check_round_trip(MeshFormat format) {

@@ -9,21 +9,17 @@
 
 #include "core/input_error.hpp"
 #include "core/io/read_mesh.hpp"
+#include "verify/support/read_bytes.hpp"
 
 namespace mesh567 {
 namespace {
 
 ReadReport read(std::string_view bytes, const ReadOptions& options = {}) {
-  return read_mesh_from_bytes(bytes, MeshFormat::stl, "m.stl", options);
+  return verify::read_bytes(MeshFormat::stl, bytes, options);
 }
 
 std::string error_of(std::string_view bytes, const ReadOptions& options = {}) {
-  try {
-    read(bytes, options);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return verify::read_error(MeshFormat::stl, bytes, options);
 }
 
 void put_u32(std::string& out, std::uint32_t value) {

@@ -18,6 +18,7 @@
 #include "core/validate.hpp"
 #include "reference/convert.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
+#include "verify/support/stress_meshes.hpp"
 #include "verify/support/mesh_invariants.hpp"
 #include "verify/support/surface_distance.hpp"
 
@@ -61,14 +62,7 @@ std::string violation(const TriangleSoup& input, const Converted& c) {
 }
 
 TEST(Conversion, FixedMeshes) {
-  std::vector<std::pair<std::string, TriangleSoup>> cases{
-      {"tetrahedron", verify::tetrahedron()}, {"octahedron", verify::octahedron()},
-      {"icosahedron", verify::icosahedron()}, {"ellipsoid", verify::ellipsoid(3)},
-      {"torus", verify::torus(7, 3)},          {"pretzel 3", verify::pretzel(3, 1)}};
-  for (int apex : {3, 4, 5, 7, 8, 9, 10, 11, 50, 200}) {
-    cases.emplace_back("bipyramid " + std::to_string(apex), verify::bipyramid(apex));
-  }
-  for (const auto& [name, soup] : cases) {
+  for (const auto& [name, soup] : verify::stress_meshes()) {
     SCOPED_TRACE(name);
     const Converted c = convert(soup);
     EXPECT_EQ(violation(soup, c), "");

@@ -14,6 +14,7 @@
 #include "verify/optimized/differential.hpp"
 #include "verify/optimized/real_meshes.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
+#include "verify/support/stress_meshes.hpp"
 #include "verify/support/mesh_invariants.hpp"
 
 namespace mesh567::optimized {
@@ -99,14 +100,7 @@ std::string compare_convert(const TriangleSoup& input) {
 }
 
 TEST(OptimizedConversion, FixedMeshes) {
-  std::vector<std::pair<std::string, TriangleSoup>> cases{
-      {"tetrahedron", verify::tetrahedron()}, {"octahedron", verify::octahedron()},
-      {"icosahedron", verify::icosahedron()}, {"ellipsoid", verify::ellipsoid(3)},
-      {"torus", verify::torus(7, 3)},          {"pretzel 3", verify::pretzel(3, 1)}};
-  for (int apex : {3, 4, 5, 7, 8, 9, 10, 11, 50, 200}) {
-    cases.emplace_back("bipyramid " + std::to_string(apex), verify::bipyramid(apex));
-  }
-  for (const auto& [name, soup] : cases) {
+  for (const auto& [name, soup] : verify::stress_meshes()) {
     SCOPED_TRACE(name);
     EXPECT_EQ(compare_conversion(soup, false), "");
     EXPECT_EQ(compare_conversion(soup, true), "");
