@@ -5,19 +5,12 @@
 #include <string>
 
 #include "core/patterns/low_valence_patterns.hpp"
+#include "core/phases/provenance.hpp"
 
 namespace mesh567::optimized {
 namespace {
 
 using Host = std::array<Index, 3>;
-using Weights = std::array<Rational, 3>;
-
-std::size_t slot(const Host& host, Index vertex) {
-  for (std::size_t k = 0; k < 3; ++k) {
-    if (host[k] == vertex) return k;
-  }
-  throw std::logic_error("vertex " + std::to_string(vertex) + " is not a corner of its host face");
-}
 
 class StarRefiner {
  public:
@@ -84,42 +77,14 @@ class StarRefiner {
     return best;
   }
 
-  Weights weights_in(const Host& host, Index vertex) const {
-    Weights w;
-    if (vertex < result_.input_vertices) {
-      w[slot(host, vertex)] = Rational(1);
-      return w;
-    }
-    const Provenance& p = result_.provenance[vertex - result_.input_vertices];
-    for (std::size_t k = 0; k < 3; ++k) {
-      if (p.bary[k].sign() != 0) w[slot(host, p.host[k])] = p.bary[k];
-    }
-    return w;
-  }
-
   Index add_point(const std::vector<Index>& local, const std::vector<Host>& sector_host, const PatternPoint& point) {
     const auto s = static_cast<std::size_t>(point.sector);
     const std::size_t n = sector_host.size();
     const Host& host = sector_host[s];
-    const std::array<Index, 3> corners{local[0], local[1 + s], local[1 + (s + 1) % n]};
-    Provenance provenance{host, {}};
-    // Zero terms are skipped: exact, and most are zero (spoke points, input corners).
-    for (std::size_t c = 0; c < 3; ++c) {
-      if (point.bary[c].sign() == 0) continue;
-      const Weights w = weights_in(host, corners[c]);
-      for (std::size_t k = 0; k < 3; ++k) {
-        if (w[k].sign() != 0) provenance.bary[k] += point.bary[c] * w[k];
-      }
-    }
-    // ALGORITHM.md §1.5: input positions weighted in ascending host order, left to right.
-    const Vec3 a = mesh_.position(host[0]);
-    const Vec3 b = mesh_.position(host[1]);
-    const Vec3 c = mesh_.position(host[2]);
-    const double wa = provenance.bary[0].to_double();
-    const double wb = provenance.bary[1].to_double();
-    const double wc = provenance.bary[2].to_double();
-    const Index added =
-        mesh_.add_vertex({wa * a.x + wb * b.x + wc * c.x, wa * a.y + wb * b.y + wc * c.y, wa * a.z + wb * b.z + wc * c.z});
+    const Provenance provenance = compose_provenance(host, point.bary, {local[0], local[1 + s], local[1 + (s + 1) % n]},
+                                                     static_cast<Index>(result_.input_vertices), result_.provenance);
+    const Index added = mesh_.add_vertex(
+        provenance_position(provenance, mesh_.position(host[0]), mesh_.position(host[1]), mesh_.position(host[2])));
     result_.provenance.push_back(provenance);
     return added;
   }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/patterns/low_valence_patterns.hpp"
+#include "core/phases/provenance.hpp"
 
 namespace mesh567::reference {
 namespace {
@@ -12,17 +13,9 @@ namespace {
 using VertexHandle = Mesh::VertexHandle;
 using FaceHandle = Mesh::FaceHandle;
 using Host = std::array<VertexIndex, 3>;
-using Weights = std::array<Rational, 3>;
 
 VertexIndex index(VertexHandle v) { return static_cast<VertexIndex>(v.idx()); }
 VertexHandle handle(std::size_t i) { return VertexHandle(static_cast<int>(i)); }
-
-std::size_t slot(const Host& host, VertexIndex vertex) {
-  for (std::size_t k = 0; k < 3; ++k) {
-    if (host[k] == vertex) return k;
-  }
-  throw std::logic_error("vertex " + std::to_string(vertex) + " is not a corner of its host face");
-}
 
 void require_closed_manifold(const Mesh& mesh) {
   for (const auto v : mesh.all_vertices()) {
@@ -92,44 +85,18 @@ class StarRefiner {
     return link;
   }
 
-  Weights weights_in(const Host& host, VertexHandle vertex) const {
-    Weights w;
-    const VertexIndex i = index(vertex);
-    if (i < result_.input_vertices) {
-      w[slot(host, i)] = Rational(1);
-      return w;
-    }
-    const Provenance& p = result_.provenance[i - result_.input_vertices];
-    for (std::size_t k = 0; k < 3; ++k) {
-      if (p.bary[k].sign() != 0) w[slot(host, p.host[k])] = p.bary[k];
-    }
-    return w;
-  }
-
   VertexHandle add_point(const std::vector<VertexHandle>& local, const std::vector<FaceHandle>& sectors,
                          const PatternPoint& point) {
     const auto s = static_cast<std::size_t>(point.sector);
     const Host& host = mesh_.property(host_, sectors[s]);
-    const std::array<VertexHandle, 3> corners{local[0], local[1 + s], local[1 + (s + 1) % sectors.size()]};
-    Provenance provenance{host, {}};
-    for (std::size_t c = 0; c < 3; ++c) {
-      const Weights w = weights_in(host, corners[c]);
-      for (std::size_t k = 0; k < 3; ++k) provenance.bary[k] += point.bary[c] * w[k];
-    }
-    const VertexHandle added = mesh_.add_vertex(to_point(position(provenance)));
+    const std::array<VertexIndex, 3> corners{index(local[0]), index(local[1 + s]),
+                                             index(local[1 + (s + 1) % sectors.size()])};
+    const Provenance provenance = compose_provenance(host, point.bary, corners,
+                                                     static_cast<VertexIndex>(result_.input_vertices), result_.provenance);
+    const auto at = [&](std::size_t k) { return to_vec3(mesh_.point(handle(host[k]))); };
+    const VertexHandle added = mesh_.add_vertex(to_point(provenance_position(provenance, at(0), at(1), at(2))));
     result_.provenance.push_back(provenance);
     return added;
-  }
-
-  // ALGORITHM.md §1.5: the input positions weighted in ascending host order, left to right.
-  Vec3 position(const Provenance& p) const {
-    const Vec3 a = to_vec3(mesh_.point(handle(p.host[0])));
-    const Vec3 b = to_vec3(mesh_.point(handle(p.host[1])));
-    const Vec3 c = to_vec3(mesh_.point(handle(p.host[2])));
-    const double wa = p.bary[0].to_double();
-    const double wb = p.bary[1].to_double();
-    const double wc = p.bary[2].to_double();
-    return {wa * a.x + wb * b.x + wc * c.x, wa * a.y + wb * b.y + wc * c.y, wa * a.z + wb * b.z + wc * c.z};
   }
 
   Mesh& mesh_;
