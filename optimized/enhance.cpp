@@ -63,21 +63,23 @@ bool is_safe(const HalfEdgeMesh& mesh, Index v, const Vec3& x, VertexIndex k, co
   return true;
 }
 
-// One flip pass (§5.5.1) under the current positions and correspondences; returns the number of flips.
+// The flip passes (§5.5.1) of one enhancement: run() makes one under the current positions and
+// correspondences and returns the number of flips.
 class FlipPass {
  public:
   FlipPass(HalfEdgeMesh& mesh, const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
            double flatness)
-      : mesh_(mesh), correspondence_(correspondence), normals_(normals), flatness_(flatness) {}
+      : mesh_(mesh), correspondence_(correspondence), normals_(normals), flatness_(flatness),
+        valence_(mesh.valences()) {}
 
   std::size_t run() {
-    valence_ = mesh_.valences();
+    // Only flips change valences, and they update valence_ as they go.
     std::size_t flips = 0;
     edges_in_order();
-    for (const auto& [a, b] : order_) {
+    for (const auto& [a, b, e] : order_) {
       // Rule 1 for the endpoints first: it rules out most pairs without looking the edge up.
       if (valence_[a] < 6 || valence_[b] < 6) continue;
-      const Index h = mesh_.find_halfedge(a, b);
+      const Index h = halfedge(a, b, e);
       if (h == kInvalid || !improves(h)) continue;
       const Index x = mesh_.tail(h), y = mesh_.tip(h), o1 = mesh_.opposite(h);
       const Index o2 = mesh_.opposite(HalfEdgeMesh::twin(h));
@@ -92,6 +94,12 @@ class FlipPass {
   }
 
  private:
+  struct Pair {
+    Index a;
+    Index b;
+    Index edge;  // the edge joining a and b when the pass started
+  };
+
   // order_ := the vertex pairs that are edges now, ascending by (min, max).
   void edges_in_order() {
     order_.clear();
@@ -102,11 +110,21 @@ class FlipPass {
       const Index first = mesh_.out(a);
       Index g = first;
       do {
-        if (mesh_.tip(g) > a) order_.emplace_back(a, mesh_.tip(g));
+        if (mesh_.tip(g) > a) order_.push_back({a, mesh_.tip(g), HalfEdgeMesh::edge(g)});
         g = mesh_.rotate(g);
       } while (g != first);
-      std::sort(order_.begin() + static_cast<std::ptrdiff_t>(begin), order_.end());
+      std::sort(order_.begin() + static_cast<std::ptrdiff_t>(begin), order_.end(),
+                [](const Pair& l, const Pair& r) { return l.b < r.b; });
     }
+  }
+
+  // The half-edge a -> b, or kInvalid. A flip gives its edge index new endpoints, so the edge the pair
+  // started with is checked first and the star searched only when it was flipped away.
+  Index halfedge(Index a, Index b, Index e) const {
+    const Index h = HalfEdgeMesh::edge_halfedge(e);
+    if (mesh_.tail(h) == a && mesh_.tip(h) == b) return h;
+    if (mesh_.tail(h) == b && mesh_.tip(h) == a) return HalfEdgeMesh::twin(h);
+    return mesh_.find_halfedge(a, b);
   }
 
   struct Face {
@@ -135,13 +153,15 @@ class FlipPass {
     if (numeric::is_degenerate(g1.p[0], g1.p[1], g1.p[2]) || numeric::is_degenerate(g2.p[0], g2.p[1], g2.p[2])) {
       return false;
     }
+    // Most edges of a relaxed mesh fail the shape rule, so it is tested first (only the conjunction of
+    // the rules matters).
+    if (!(std::max(shape(g1), shape(g2)) < std::max(shape(f1), shape(f2)))) return false;
     const Vec3 n1 = normal(f1), n2 = normal(f2), m1 = normal(g1), m2 = normal(g2);
     if (!(dot(n1, n2) >= flatness_)) return false;
     for (const Vec3& m : {m1, m2}) {
       if (!(dot(m, n1) >= flatness_) || !(dot(m, n2) >= flatness_)) return false;
     }
-    if (!upright(g1) || !upright(g2)) return false;
-    return std::max(shape(g1), shape(g2)) < std::max(shape(f1), shape(f2));
+    return upright(g1) && upright(g2);
   }
 
   HalfEdgeMesh& mesh_;
@@ -149,7 +169,7 @@ class FlipPass {
   const std::vector<Vec3>& normals_;
   double flatness_;
   std::vector<Index> valence_;
-  std::vector<std::pair<Index, Index>> order_;
+  std::vector<Pair> order_;
 };
 
 }  // namespace

@@ -553,7 +553,9 @@ TEST(Enhance, GuardRefusesTheSecondVertexProjectedOntoACorner) {
     EXPECT_EQ(at_apex, 1U) << "labelling " << first;
 
     Mesh longer = to_openmesh(shape);
-    const EnhanceResult longer_result = enhance(longer, InputSurface(input, -1.5), {.speed = 0.1, .iterations = 10});
+    EnhanceOptions longer_options;
+    longer_options.speed = 0.1;
+    const EnhanceResult longer_result = enhance(longer, InputSurface(input, -1.5), longer_options);
     const TriangleSoup longer_after = to_soup(longer);
     EXPECT_GT(longer_result.rejected_moves, 0U);
     EXPECT_TRUE(validate(longer_after).valid);
@@ -603,7 +605,10 @@ TEST(Enhance, RepairsFacesFoldedIntoTheSurface) {
   ASSERT_GT(facing_in(folded), 0U);
 
   Mesh mesh = to_openmesh(folded);
-  const EnhanceResult result = enhance(mesh, InputSurface(input, -1.5), {.speed = 1.0, .iterations = 5});
+  EnhanceOptions options;
+  options.speed = 1.0;
+  options.iterations = 5;
+  const EnhanceResult result = enhance(mesh, InputSurface(input, -1.5), options);
   const TriangleSoup after = to_soup(mesh);
   EXPECT_EQ(result.fixed_vertices, 0U);
   EXPECT_TRUE(validate(after).valid);
