@@ -17,7 +17,7 @@ if(MESH567_BUILD_FUZZERS)
   get_target_property(MESH567_CORE_SOURCES mesh567_core SOURCES)
   get_target_property(MESH567_CORE_LIBRARIES mesh567_core LINK_LIBRARIES)
   add_library(mesh567_core_fuzz STATIC ${MESH567_CORE_SOURCES})
-  target_include_directories(mesh567_core_fuzz PUBLIC ${PROJECT_SOURCE_DIR})
+  target_include_directories(mesh567_core_fuzz PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
   target_link_libraries(mesh567_core_fuzz PUBLIC ${MESH567_CORE_LIBRARIES})
   target_compile_options(mesh567_core_fuzz PRIVATE -fsanitize=fuzzer-no-link)
 
