@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "app/input_options.hpp"
 #include "app/whole_number.hpp"
-#include "core/io/read_mesh.hpp"
 #include "core/metrics/surface_distance.hpp"
 #include "core/metrics/triangle_bvh.hpp"
 #include "core/metrics/triangle_quality.hpp"
@@ -22,7 +22,7 @@ struct CompareArguments {
   std::string a;
   std::string b;
   bool json = false;
-  bool weld = false;
+  InputArguments input_options;
   std::uint64_t samples = metrics::SamplingOptions{}.face_sample_budget;
   unsigned threads = 0;
 };
@@ -64,10 +64,9 @@ std::string to_text(const metrics::SurfaceDistance& d, const metrics::TriangleQu
 }
 
 void run_compare(const CompareArguments& args) {
-  ReadOptions read_options;
-  read_options.weld = args.weld;
-  const TriangleSoup a = read_mesh(args.a, read_options).soup;
-  const TriangleSoup b = read_mesh(args.b, read_options).soup;
+  // Either may be any mesh that reads: distances are defined between soups.
+  const TriangleSoup a = load_command_input(args.a, args.input_options, false).soup;
+  const TriangleSoup b = load_command_input(args.b, args.input_options, false).soup;
   metrics::SurfaceDistanceOptions options;
   options.sampling.face_sample_budget = args.samples;
   options.threads = args.threads;
@@ -90,7 +89,7 @@ void add_compare_command(CLI::App& app) {
   command->add_option("A", args->a, "Reference mesh (.obj .off .ply .stl)")->required();
   command->add_option("B", args->b, "Mesh to compare against it")->required();
   command->add_flag("--json", args->json, R"(Print {"hausdorff": {...}, "quality": {...}} as JSON)");
-  command->add_flag("--weld", args->weld, "Merge exactly coincident vertices of indexed formats first");
+  add_input_options(*command, args->input_options);
   command->add_option("--samples", args->samples, "Face samples spread over each surface, by area")
       ->transform(whole_number("samples", "", 0, std::numeric_limits<std::uint64_t>::max()))
       ->capture_default_str();

@@ -2,11 +2,9 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/input_options.hpp"
 #include "core/feature_vertices.hpp"
-#include "core/input_error.hpp"
-#include "core/io/read_mesh.hpp"
 #include "core/io/write_mesh.hpp"
-#include "core/validate.hpp"
 
 namespace mesh567::app {
 namespace {
@@ -19,19 +17,13 @@ struct FeaturesArguments {
   std::string input;
   std::string output;
   double rigidity = 0.15;
-  bool weld = false;
+  InputArguments input_options;
 };
 
 void run_features(const FeaturesArguments& args) {
-  ReadOptions read_options;
-  read_options.weld = args.weld;
-  ReadReport report = read_mesh(args.input, read_options);
-  drop_unreferenced_vertices(report.soup);
-  const ValidationReport validation = validate(report.soup);
-  if (!validation.valid) throw InputError({args.input, std::nullopt, std::nullopt}, validation.problems.front());
-
-  const std::vector<bool> features = feature_vertices(report.soup, args.rigidity);
-  TriangleSoup coloured = report.soup;
+  const LoadedInput input = load_command_input(args.input, args.input_options, true);
+  const std::vector<bool> features = feature_vertices(input.soup, args.rigidity);
+  TriangleSoup coloured = input.soup;
   coloured.colors.resize(coloured.positions.size());
   std::size_t count = 0;
   for (std::size_t v = 0; v < features.size(); ++v) {
@@ -53,7 +45,7 @@ void add_features_command(CLI::App& app) {
   command->add_option("--rigidity", args->rigidity, "Feature threshold r on face-normal dot products")
       ->check(CLI::Range(-1.0, 1.0))
       ->capture_default_str();
-  command->add_flag("--weld", args->weld, "Merge exactly coincident vertices of indexed formats first");
+  add_input_options(*command, args->input_options);
   command->callback([args] { run_features(*args); });
 }
 

@@ -11,17 +11,15 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "app/input_options.hpp"
 #include "app/whole_number.hpp"
-#include "core/input_error.hpp"
 #include "core/io/atomic_file.hpp"
-#include "core/io/read_mesh.hpp"
 #include "core/io/write_mesh.hpp"
 #include "core/mesh_stats.hpp"
 #include "core/metrics/surface_distance.hpp"
 #include "core/metrics/triangle_bvh.hpp"
 #include "core/metrics/triangle_quality.hpp"
 #include "core/remesh_options.hpp"
-#include "core/validate.hpp"
 #include "optimized/remesh.hpp"
 #include "reference/remesh.hpp"
 
@@ -36,8 +34,7 @@ struct RemeshArguments {
   bool no_decimate = false;
   bool no_enhance = false;
   std::optional<Stage> stop_after;
-  bool weld = false;
-  std::uint64_t max_faces = ReadOptions{}.max_faces;
+  InputArguments input_options;
   bool force = false;
   bool quiet = false;
   std::string stats_json;
@@ -73,16 +70,7 @@ void run_remesh(RemeshArguments args) {
   if (!args.stats_json.empty()) require_writable_folder(args.stats_json);
   const auto start = std::chrono::steady_clock::now();
 
-  ReadOptions read_options;
-  read_options.weld = args.weld;
-  read_options.max_faces = args.max_faces;
-  ReadReport report = read_mesh(args.input, read_options);
-  const std::size_t dropped = drop_unreferenced_vertices(report.soup);
-  if (dropped > 0) std::cerr << "note: " << args.input << ": " << dropped << " unreferenced vertices dropped\n";
-  const ValidationReport validation = validate_input(report.soup);
-  if (!validation.valid) {
-    throw InputError({args.input, std::nullopt, std::nullopt}, validation.problems.front());
-  }
+  const LoadedInput input = load_command_input(args.input, args.input_options, true);
 
   RemeshOptions options = args.options;
   options.target_faces = args.target_faces;
@@ -96,24 +84,25 @@ void run_remesh(RemeshArguments args) {
     };
   }
   // Both implementations produce the same mesh (the differential tests prove it); optimized is faster.
-  const RemeshResult result = args.implementation == "reference" ? reference::remesh(report.soup, options)
-                                                                 : optimized::remesh(report.soup, options);
+  const RemeshResult result = args.implementation == "reference" ? reference::remesh(input.soup, options)
+                                                                 : optimized::remesh(input.soup, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const MeshStats input_stats = compute_stats(report.soup);
+  const MeshStats input_stats = compute_stats(input.soup);
   const MeshStats output_stats = compute_stats(result.mesh);
   if (!args.stats_json.empty()) {
     nlohmann::json json;
     json["input"] = to_json(input_stats);
     json["output"] = to_json(output_stats);
+    if (input.repair) json["repair"] = to_json(*input.repair);
     json["stages"] = nlohmann::json::array();
     for (const StageReport& stage : result.stages) {
       json["stages"].push_back(
           {{"name", stage.name}, {"seconds", stage.seconds}, {"vertices", stage.vertices}, {"faces", stage.faces}});
     }
     // Fidelity is measured only when asked for: on million-face meshes it costs seconds.
-    json["hausdorff"] = metrics::to_json(metrics::surface_distance(report.soup, result.mesh));
-    json["quality"] = metrics::to_json(metrics::triangle_quality(result.mesh, metrics::TriangleBvh(report.soup)));
+    json["hausdorff"] = metrics::to_json(metrics::surface_distance(input.soup, result.mesh));
+    json["quality"] = metrics::to_json(metrics::triangle_quality(result.mesh, metrics::TriangleBvh(input.soup)));
     json["stop_reason"] = result.stop_reason;
     json["subdivided"] = result.subdivided;
     json["implementation"] = args.implementation;
@@ -175,10 +164,7 @@ void add_remesh_command(CLI::App& app) {
                       "Threads for the parallel steps of --impl optimized (0: all cores); the output is the same")
       ->transform(whole_number("threads", " (0: all cores)"))
       ->capture_default_str();
-  command->add_flag("--weld", args->weld, "Merge exactly coincident vertices of indexed formats first");
-  command->add_option("--max-faces", args->max_faces, "Reject inputs declaring more faces than this")
-      ->transform(whole_number("faces", "", 1, std::numeric_limits<std::uint64_t>::max()))
-      ->capture_default_str();
+  add_input_options(*command, args->input_options);
   command->add_flag("--force", args->force, "Allow the output to overwrite the input");
   command->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
   command->add_option("--stats-json", args->stats_json, "Write statistics of the run as JSON to this file");

@@ -14,6 +14,7 @@
 
 #include "core/disjoint_sets.hpp"
 #include "core/face_sides.hpp"
+#include "core/input/input_gate.hpp"
 
 namespace mesh567 {
 
@@ -23,20 +24,30 @@ namespace {
 // built lazily because a broken multi-million-face soup may have millions of occurrences.
 class Finding {
  public:
+  explicit Finding(ProblemKind kind) : kind_(kind) {}
   template <typename Describe>
   void add(Describe&& describe) {
     if (count_++ == 0) first_ = describe();
   }
   std::size_t count() const { return count_; }
-  void append_to_first(const std::string& text) { first_ += text; }
-  void report(std::vector<std::string>& out) const {
+  void note_coincident(std::array<VertexIndex, 2> pair) { coincident_ = pair; }
+  void report(ValidationReport& out) const {
     if (count_ == 0) return;
-    out.push_back(count_ == 1 ? first_ : first_ + " (and " + std::to_string(count_ - 1) + " more like it)");
+    Problem problem{kind_, first_, count_, coincident_};
+    if (count_ > 1) problem.message += " (and " + std::to_string(count_ - 1) + " more like it)";
+    if (coincident_) {
+      problem.message += "; vertices " + std::to_string((*coincident_)[0]) + " and " + std::to_string((*coincident_)[1]) +
+                         " have exactly the same position, so the soup may just be unwelded";
+    }
+    out.problems.push_back(problem.message);
+    out.details.push_back(std::move(problem));
   }
 
  private:
+  ProblemKind kind_;
   std::string first_;
   std::size_t count_ = 0;
+  std::optional<std::array<VertexIndex, 2>> coincident_;
 };
 
 std::string describe_face(const TriangleSoup& soup, std::size_t f) {
@@ -96,7 +107,7 @@ void check_duplicates(const TriangleSoup& soup, Finding& duplicate, Finding& opp
 }
 
 // A pair of vertices at exactly the same position, when there is one among those faces reference.
-std::optional<std::pair<VertexIndex, VertexIndex>> coincident_vertices(const TriangleSoup& soup,
+std::optional<std::array<VertexIndex, 2>> coincident_vertices(const TriangleSoup& soup,
                                                                        const std::vector<bool>& referenced) {
   std::vector<VertexIndex> order;
   for (std::size_t v = 0; v < soup.positions.size(); ++v) {
@@ -110,7 +121,7 @@ std::optional<std::pair<VertexIndex, VertexIndex>> coincident_vertices(const Tri
   std::sort(order.begin(), order.end(), [&](VertexIndex a, VertexIndex b) { return key(a) < key(b); });
   for (std::size_t i = 1; i < order.size(); ++i) {
     if (soup.positions[order[i - 1]] == soup.positions[order[i]]) {
-      return std::pair{std::min(order[i - 1], order[i]), std::max(order[i - 1], order[i])};
+      return std::array{std::min(order[i - 1], order[i]), std::max(order[i - 1], order[i])};
     }
   }
   return std::nullopt;
@@ -129,12 +140,14 @@ namespace {
 ValidationReport check(const TriangleSoup& soup, bool reject_slivers) {
   ValidationReport report;
   if (soup.triangles.empty()) {
-    report.problems.push_back("empty mesh: no faces");
+    Finding empty(ProblemKind::empty);
+    empty.add([] { return std::string("empty mesh: no faces"); });
+    empty.report(report);
     return report;
   }
   const std::size_t vertex_count = soup.positions.size();
 
-  Finding non_finite;
+  Finding non_finite(ProblemKind::non_finite);
   for (std::size_t v = 0; v < vertex_count; ++v) {
     if (!is_finite(soup.positions[v])) {
       non_finite.add([&] {
@@ -143,23 +156,12 @@ ValidationReport check(const TriangleSoup& soup, bool reject_slivers) {
     }
   }
 
-  // Rounding error in a position is about 1e-16 of the largest coordinate, so a face thinner than 1e-10 of
-  // that cannot be subdivided or refined without pieces of exactly zero area: the pipeline could not keep
-  // its promise of a valid output. Faces that thin are errors of the input, not shapes.
-  double scale = 0.0;
-  Vec3 lo = soup.positions.empty() ? Vec3{} : soup.positions.front();
-  Vec3 hi = lo;
-  for (const Vec3& p : soup.positions) {
-    scale = std::max({scale, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-  }
-  const double thinnest = 1e-10 * std::max(scale, norm(hi - lo));
+  const double thinnest = InputGate(soup).thinnest();
 
-  Finding out_of_range;
-  Finding repeated;
-  Finding zero_area;
-  Finding too_thin;
+  Finding out_of_range(ProblemKind::index_out_of_range);
+  Finding repeated(ProblemKind::repeated_vertex);
+  Finding zero_area(ProblemKind::zero_area);
+  Finding too_thin(ProblemKind::too_thin);
   std::vector<bool> referenced(vertex_count, false);
   for (std::size_t f = 0; f < soup.triangles.size(); ++f) {
     const Triangle& t = soup.triangles[f];
@@ -200,14 +202,14 @@ ValidationReport check(const TriangleSoup& soup, bool reject_slivers) {
     }
   }
 
-  Finding duplicate;
-  Finding opposite;
+  Finding duplicate(ProblemKind::duplicate_face);
+  Finding opposite(ProblemKind::opposite_faces);
   check_duplicates(soup, duplicate, opposite);
 
-  Finding boundary;
-  Finding crowded;
-  Finding same_direction;
-  Finding bow_tie;
+  Finding boundary(ProblemKind::boundary_edge);
+  Finding crowded(ProblemKind::crowded_edge);
+  Finding same_direction(ProblemKind::inconsistent_orientation);
+  Finding bow_tie(ProblemKind::non_manifold_vertex);
   const std::vector<FaceSide> sides = sorted_face_sides(soup);
   DisjointSets fans(3 * soup.triangles.size());
   for (std::size_t begin = 0; begin < sides.size();) {
@@ -259,15 +261,13 @@ ValidationReport check(const TriangleSoup& soup, bool reject_slivers) {
   }
 
   if (boundary.count() > 0) {
-    if (const auto pair = coincident_vertices(soup, referenced)) {
-      boundary.append_to_first("; vertices " + std::to_string(pair->first) + " and " + std::to_string(pair->second) +
-                               " have exactly the same position, so the soup may just be unwelded: try --weld");
-    }
+    if (const auto pair = coincident_vertices(soup, referenced)) boundary.note_coincident(*pair);
   }
 
-  for (const Finding* finding : {&out_of_range, &non_finite, &repeated, &zero_area, &too_thin, &duplicate, &opposite, &boundary,
-                                 &crowded, &same_direction, &bow_tie}) {
-    finding->report(report.problems);
+  // ProblemKind's order: the order of the fixes.
+  for (const Finding* finding : {&out_of_range, &non_finite, &repeated, &duplicate, &opposite, &boundary, &crowded,
+                                 &same_direction, &bow_tie, &zero_area, &too_thin}) {
+    finding->report(report);
   }
 
   const auto unreferenced = static_cast<std::size_t>(std::count(referenced.begin(), referenced.end(), false));
@@ -281,6 +281,8 @@ ValidationReport check(const TriangleSoup& soup, bool reject_slivers) {
 }
 
 }  // namespace
+
+bool repairable(ProblemKind kind) { return kind == ProblemKind::zero_area || kind == ProblemKind::too_thin; }
 
 ValidationReport validate(const TriangleSoup& soup) { return check(soup, false); }
 
