@@ -47,13 +47,27 @@ class Repair {
     // Each collapse removes a vertex and each flip raises a local minimum of thickness; the budget only
     // turns a bug into an error instead of a hang.
     const std::size_t budget = 8 * soup_.triangles.size() + 64;
-    while (!queue_.empty()) {
-      const FaceIndex f = queue_.top();
-      queue_.pop();
-      queued_[f] = false;
-      if (!alive_[f] || !degenerate_face(f)) continue;
-      if (report.collapses + report.flips >= budget) fail(f, "the repair does not converge around it");
-      remove(f, report);
+    // A face no operation removes now may lose its degeneracy to its neighbours' repairs: it waits for
+    // the queue to empty and is tried again, as long as the previous round did something.
+    std::vector<std::pair<FaceIndex, std::string>> blocked;
+    for (std::size_t done_before = 0;;) {
+      while (!queue_.empty()) {
+        const FaceIndex f = queue_.top();
+        queue_.pop();
+        queued_[f] = false;
+        if (!alive_[f] || !degenerate_face(f)) continue;
+        if (report.collapses + report.flips >= budget) fail(f, "the repair does not converge around it");
+        if (std::optional<std::string> why = remove(f, report)) blocked.emplace_back(f, std::move(*why));
+      }
+      if (blocked.empty()) return;
+      const std::size_t done = report.collapses + report.flips;
+      if (done == done_before) {
+        const auto& [f, why] = *std::min_element(blocked.begin(), blocked.end());
+        fail(f, why);
+      }
+      done_before = done;
+      for (const auto& entry : blocked) enqueue(entry.first);
+      blocked.clear();
     }
   }
 
@@ -147,24 +161,30 @@ class Repair {
     return out;
   }
 
-  void remove(FaceIndex f, RepairReport& report) {
+  // Removes face f by one operation, or says why none applies now.
+  std::optional<std::string> remove(FaceIndex f, RepairReport& report) {
     std::array<Edge, 3> e = edges(f);
-    // Ties broken by position in the face, so the choice depends on nothing but the face.
-    const Edge shortest = *std::min_element(e.begin(), e.end(), [](const Edge& x, const Edge& y) { return x.length2 < y.length2; });
-    const Edge longest = *std::max_element(e.begin(), e.end(), [](const Edge& x, const Edge& y) { return x.length2 < y.length2; });
+    // Shortest first; ties broken by position in the face, so the choice depends on nothing but the face.
+    std::stable_sort(e.begin(), e.end(), [](const Edge& x, const Edge& y) { return x.length2 < y.length2; });
     const double thinnest = gate_.thinnest();
-    if (shortest.length2 <= thinnest * thinnest) {
-      // No face with a side this short passes the gate (its height is at most that side): only a collapse
-      // removes it.
-      if (const std::optional<std::string> blocked = collapse(f, shortest.a, shortest.b, report)) fail(f, *blocked);
-      return;
+    if (e[0].length2 <= thinnest * thinnest) {
+      // No face with a side this short passes the gate (its height is at most that side): only collapses
+      // remove it.
+      std::optional<std::string> blocked;
+      for (const Edge& side : e) {
+        if (side.length2 > thinnest * thinnest) break;
+        blocked = collapse(f, side.a, side.b, report);
+        if (!blocked) return std::nullopt;
+      }
+      return blocked;
     }
     // A cap: the corner opposite the longest side is (nearly) on it. Flipping that side removes the face
     // without moving a vertex; a needle whose flip makes nothing thicker loses its shortest side instead.
-    const std::optional<std::string> flip_blocked = flip(f, longest, report);
-    if (!flip_blocked) return;
-    const std::optional<std::string> collapse_blocked = collapse(f, shortest.a, shortest.b, report);
-    if (collapse_blocked) fail(f, *flip_blocked + ", and " + *collapse_blocked);
+    const std::optional<std::string> flip_blocked = flip(f, e[2], report);
+    if (!flip_blocked) return std::nullopt;
+    const std::optional<std::string> collapse_blocked = collapse(f, e[0].a, e[0].b, report);
+    if (!collapse_blocked) return std::nullopt;
+    return *flip_blocked + ", and " + *collapse_blocked;
   }
 
   // Collapses the edge (a, b) of face f onto its endpoint of smaller index; says why not when the
