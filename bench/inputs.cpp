@@ -9,9 +9,10 @@
 #include <random>
 #include <stdexcept>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
-#include "core/io/read_mesh.hpp"
+#include "core/input/load_input.hpp"
 #include "core/numeric/face_geometry.hpp"
 #include "core/validate.hpp"
 #include "optimized/half_edge_mesh.hpp"
@@ -268,9 +269,10 @@ TriangleSoup irregular(const TriangleSoup& soup, double fraction, std::uint64_t 
 TriangleSoup cgal_mesh(const std::string& name) {
   const std::filesystem::path file = std::filesystem::path(MESH567_BENCH_MESH_DIR) / (name + ".off");
   if (!std::filesystem::exists(file)) return {};
-  TriangleSoup soup = read_mesh(file).soup;
-  drop_unreferenced_vertices(soup);
-  return validate(soup).valid ? soup : TriangleSoup{};
+  LoadOptions options;
+  options.require_valid = false;
+  LoadedInput input = load_input(file, options);
+  return input.validation.valid ? std::move(input.soup) : TriangleSoup{};
 }
 
 }  // namespace mesh567::bench

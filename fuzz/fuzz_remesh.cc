@@ -1,7 +1,10 @@
 // libFuzzer target: the whole reference pipeline on any closed mesh an OBJ file can hold, checking the
 // theorem it promises. The input is OBJ text followed by kOptionBytes bytes that choose the options, so
-// that every run replays exactly. A mesh that does not read, is not valid or has more than kMaxFaces faces
-// is skipped; on one that is, a broken promise traps:
+// that every run replays exactly; the last option byte's bit 7 asks for repair (--repair) first. A mesh
+// that does not read, is not valid (after repair, when asked) or has more than kMaxFaces faces is skipped;
+// on one that is, a broken promise traps:
+//  - repair (when it did something) changed the components or genera, or put a vertex where no vertex of
+//    the mesh as read was (ALGORITHM.md, appendix R);
 //  - reference::remesh throws std::invalid_argument (validate_input() accepted its input);
 //  - the output is not valid (validate), or its valences are not >= 5 after low-valence removal and in
 //    5..7 after high-valence removal and every later stage;
@@ -20,6 +23,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/mesh_stats.hpp"
@@ -48,7 +52,8 @@ void require(bool condition) {
 
 //! Byte 0: target faces as a multiple (in 64ths) of the input's, 255 for none. Byte 1: bit 0 decimate,
 //! bit 1 enhance, bit 2 stop after stage (byte 1 >> 3) % 5, bit 6 check invariants, bit 7 run twice.
-//! Bytes 2 to 6: alpha, flip_flatness, rigidity, smooth_speed, iterations 0 to 3.
+//! Bytes 2 to 6: alpha, flip_flatness, rigidity, smooth_speed, iterations 0 to 3 (byte 6's bit 7 is
+//! kRepairBit, read by pipeline_case).
 struct Choice {
   RemeshOptions options;
   bool run_twice = false;
@@ -157,6 +162,20 @@ void check(const TriangleSoup& input, const mesh567::MeshStats& before, const Re
   }
 }
 
+void check_repair(const TriangleSoup& read, const TriangleSoup& repaired, const mesh567::MeshStats& after) {
+  const mesh567::MeshStats before = mesh567::compute_stats(read);
+  require(after.components == before.components);
+  require(sorted_genera(after) == sorted_genera(before));
+  std::vector<mesh567::Vec3> positions = read.positions;
+  const auto less = [](const mesh567::Vec3& a, const mesh567::Vec3& b) {
+    return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+  };
+  std::sort(positions.begin(), positions.end(), less);
+  for (const mesh567::Vec3& p : repaired.positions) {
+    require(std::binary_search(positions.begin(), positions.end(), p, less));
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -167,6 +186,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const TriangleSoup& input = parsed->input;
   const std::array<std::uint8_t, kOptionBytes>& option_bytes = parsed->option_bytes;
   const mesh567::MeshStats before = mesh567::compute_stats(input);
+  if (parsed->unrepaired) {
+    check_repair(*parsed->unrepaired, input, before);
+  }
   const Choice choice = choose(option_bytes, input.triangles.size());
 
   mesh567::RemeshResult result;

@@ -153,6 +153,8 @@ const std::vector<Row> kRows = {
     {"obj_collinear_quad.obj", U, ":6", {"face with 4 vertices cannot be triangulated"}},
     {"obj_open.obj", I, "", {"edge (0, 2) is on the boundary", "face 0 (0, 2, 1)", "not closed"}},
     {"obj_unwelded_soup.obj", I, "", {"is on the boundary", "vertices 0 and 3 have exactly the same position", "--weld"}},
+    // Open (unwelded) and flat: the fix that comes first is said first.
+    {"obj_unwelded_and_flat.obj", I, "", {"is on the boundary", "the soup may just be unwelded: try --weld"}},
     {"octahedron_8_faces.obj", U, ":14", {"the mesh has more faces than the face limit of 7"}, "--max-faces 7"},
     // --- OFF ---
     {"off_empty.off", U, ":1", {"file ends where the OFF header keyword should be"}},
@@ -175,8 +177,11 @@ const std::vector<Row> kRows = {
                                      "orientation is inconsistent"}},
     {"off_duplicate_face.off", I, "", {"face 1 (0, 1, 3) and face 4 are the same face"}},
     {"off_two_faces_same_vertices.off", I, "", {"face 0 (0, 1, 2) and face 1 (0, 2, 1) lie on the same three vertices"}},
-    {"off_zero_area_face.off", I, "", {"face 1 (0, 1, 3) has zero area"}},
-    {"off_sliver_face.off", I, "", {"face 1 (0, 1, 3) is degenerate: its height 1e-16 is below 1e-10"}},
+    {"off_zero_area_face.off", I, "", {"face 1 (0, 1, 3) has zero area: try --repair"}},
+    {"off_sliver_face.off", I, "", {"face 1 (0, 1, 3) is degenerate: its height 1e-16 is below 1e-10", "like it): try --repair"}},
+    {"off_unrepairable_cap.off", U, "", {"face 1 (0, 1, 3) is degenerate and cannot be repaired", "changing the topology"}, "--repair"},
+    {"off_repairable_cap.off", I, "", {"face 0 (0, 2, 4) has zero area: try --repair"}},
+    {"off_repairable_needle.off", I, "", {"face 0 (0, 2, 4) is degenerate: its height", "(and 1 more like it): try --repair"}},
     {"off_repeated_vertex_face.off", I, "", {"face 4 (0, 0, 1) repeats vertex 0"}},
     {"off_bow_tie_vertex.off", I, "", {"vertex 0 is non-manifold", "2 separate fans"}},
     {"off_three_faces_on_edge.off", I, "", {"edge (0, 1) is shared by 3 faces (0, 3, 6)"}},
@@ -253,12 +258,11 @@ TEST_P(BadInput, IsRejectedByNameAndPlaceAndLeavesNoOutput) {
   ASSERT_EQ(stats.exit_code, 0) << stats.err;
   const nlohmann::json json = nlohmann::json::parse(stats.out);
   EXPECT_EQ(json["valid"], false);
-  // remesh reports the first problem; stats lists them all, that one among them.
+  // remesh reports the first problem; stats lists them all in the same order, that one first.
   const auto& problems = json["problems"];
   const std::string first = remesh.err.substr(std::min(remesh.err.size(), ("error: " + input + ": ").size()));
-  EXPECT_TRUE(std::any_of(problems.begin(), problems.end(),
-                          [&](const nlohmann::json& p) { return p.get<std::string>() + "\n" == first; }))
-      << "remesh said: " << first << "stats said: " << problems.dump();
+  ASSERT_FALSE(problems.empty());
+  EXPECT_EQ(problems.front().get<std::string>() + "\n", first) << "stats said: " << problems.dump();
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, ::testing::ValuesIn(kRows), [](const ::testing::TestParamInfo<Row>& row_info) {
@@ -503,6 +507,105 @@ TEST(OutputFailure, FailedStatsJsonWithForceKeepsTheInput) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   std::ifstream original(kSample, std::ios::binary), kept(input, std::ios::binary);
   EXPECT_TRUE(std::equal(std::istreambuf_iterator<char>(original), {}, std::istreambuf_iterator<char>(kept)));
+}
+
+
+// ---------------------------------------------------------------------------------------------------------
+// Repair: the repairable rows remesh with --repair to valid 5-6-7 meshes of their genus, and following the
+// advice of each message in turn leads to a working run.
+
+struct Repairable {
+  const char* file;
+  const char* options;  //!< what it needs besides --repair
+  std::size_t collapses;
+  std::size_t flips;
+};
+
+class RepairableInput : public ::testing::TestWithParam<Repairable> {};
+
+TEST_P(RepairableInput, RemeshesWithRepairToAValid567MeshOfItsGenus) {
+  const Repairable& row = GetParam();
+  const Scratch scratch;
+  const std::string input = (kCatalogue / row.file).string();
+  const std::string options = std::string(row.options) + " --repair ";
+  const fs::path output = scratch.work() / "out.off";
+  const fs::path stats_json = scratch.work() / "run.json";
+  const CommandResult remesh =
+      scratch.run("remesh -q " + options + input + " -o " + output.string() + " --stats-json " + stats_json.string());
+  ASSERT_EQ(remesh.exit_code, 0) << remesh.err;
+  const nlohmann::json run = nlohmann::json::parse(slurp(stats_json));
+  EXPECT_EQ(run["repair"]["collapses"], row.collapses);
+  EXPECT_EQ(run["repair"]["flips"], row.flips);
+  EXPECT_EQ(run["repair"]["faces_before"].get<std::size_t>() - run["repair"]["faces_after"].get<std::size_t>(),
+            2 * row.collapses);
+  EXPECT_LE(run["repair"]["max_distance"].get<double>(), 1e-13);
+  EXPECT_EQ(run["input"]["valid"], true);
+  const CommandResult out = scratch.run("stats --json " + output.string());
+  ASSERT_EQ(out.exit_code, 0) << out.err;
+  const nlohmann::json stats = nlohmann::json::parse(out.out);
+  EXPECT_EQ(stats["valid"], true) << stats["problems"].dump();
+  EXPECT_EQ(stats["genus"], 0);
+  EXPECT_GE(stats["min_valence"], 5);
+  EXPECT_LE(stats["max_valence"], 7);
+
+  const CommandResult repaired = scratch.run("stats --json " + options + input);
+  ASSERT_EQ(repaired.exit_code, 0) << repaired.err;
+  const nlohmann::json repaired_stats = nlohmann::json::parse(repaired.out);
+  EXPECT_EQ(repaired_stats["valid"], true);
+  EXPECT_EQ(repaired_stats["repair"], run["repair"]);
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, RepairableInput,
+                         ::testing::Values(Repairable{"off_repairable_cap.off", "", 0, 1},
+                                           Repairable{"off_repairable_needle.off", "", 1, 0},
+                                           Repairable{"obj_unwelded_and_flat.obj", "--weld", 0, 1}),
+                         [](const ::testing::TestParamInfo<Repairable>& param_info) {
+                           std::string name = param_info.param.file;
+                           std::replace_if(name.begin(), name.end(),
+                                           [](char c) { return std::isalnum(static_cast<unsigned char>(c)) == 0; }, '_');
+                           return name;
+                         });
+
+//! The message after "error: PATH: ", without its newline.
+std::string message_of(const CommandResult& r, const std::string& path) {
+  const std::string prefix = "error: " + path + ": ";
+  if (r.err.rfind(prefix, 0) != 0 || r.err.empty()) return r.err;
+  return r.err.substr(prefix.size(), r.err.size() - prefix.size() - 1);
+}
+
+bool ends_with(const std::string& text, const std::string& end) {
+  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
+}
+
+TEST(ProblemOrder, UnweldedAndFlatSaysWeldThenRepairAndStatsAgrees) {
+  const Scratch scratch;
+  const std::string input = (kCatalogue / "obj_unwelded_and_flat.obj").string();
+  const fs::path output = scratch.work() / "out.obj";
+  // As read: open (the corners are separate) with coincident positions, and one face flat.
+  const CommandResult plain = scratch.run("remesh -q " + input + " -o " + output.string());
+  EXPECT_EQ(plain.exit_code, 1);
+  const std::string weld_first = message_of(plain, input);
+  EXPECT_TRUE(ends_with(weld_first, "may just be unwelded: try --weld")) << weld_first;
+  const nlohmann::json plain_stats = nlohmann::json::parse(scratch.run("stats --json " + input).out);
+  ASSERT_EQ(plain_stats["problems"].size(), 2u) << plain_stats.dump();
+  EXPECT_EQ(plain_stats["problems"][0], weld_first);
+  EXPECT_TRUE(ends_with(plain_stats["problems"][1], "has zero area: try --repair")) << plain_stats.dump();
+  // --repair alone cannot run on an open mesh: the first fix is still welding.
+  const CommandResult repair_only = scratch.run("remesh -q --repair " + input + " -o " + output.string());
+  EXPECT_EQ(repair_only.exit_code, 1);
+  EXPECT_EQ(message_of(repair_only, input), weld_first);
+  // Welded: closed, so the flat face is the first problem, with its advice.
+  const CommandResult welded = scratch.run("remesh -q --weld " + input + " -o " + output.string());
+  EXPECT_EQ(welded.exit_code, 1);
+  const std::string repair_next = message_of(welded, input);
+  EXPECT_EQ(repair_next, "face 0 (0, 1, 2) has zero area: try --repair");
+  const nlohmann::json welded_stats = nlohmann::json::parse(scratch.run("stats --json --weld " + input).out);
+  EXPECT_EQ(welded_stats["problems"], nlohmann::json::array({repair_next}));
+  EXPECT_EQ(scratch.left(), Names{});
+  // Both: it remeshes.
+  const CommandResult both = scratch.run("remesh -q --weld --repair " + input + " -o " + output.string());
+  EXPECT_EQ(both.exit_code, 0) << both.err;
+  EXPECT_TRUE(fs::exists(output));
 }
 
 }  // namespace

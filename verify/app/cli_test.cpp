@@ -184,6 +184,27 @@ TEST_F(CliTest, SameInputSameOutputBytes) {
   EXPECT_FALSE(slurp(a).empty());
 }
 
+TEST_F(CliTest, RepairLeavesAMeshWithoutDegeneraciesByteIdentical) {
+  // Every command that reads a mesh takes --repair; on a mesh without degenerate faces it changes nothing.
+  const fs::path plain = dir_ / "plain.off";
+  const fs::path repaired = dir_ / "repaired.off";
+  ASSERT_EQ(run("remesh -q " + kSample + " -o " + plain.string()).exit_code, 0);
+  ASSERT_EQ(run("remesh -q --repair " + kSample + " -o " + repaired.string()).exit_code, 0);
+  EXPECT_EQ(slurp(plain), slurp(repaired));
+  const CommandResult stats = run("stats --json --repair " + kSample);
+  ASSERT_EQ(stats.exit_code, 0) << stats.err;
+  const auto json = nlohmann::json::parse(stats.out);
+  EXPECT_EQ(json["repair"], (nlohmann::json{{"collapses", 0}, {"flips", 0}, {"faces_before", 634}, {"faces_after", 634},
+                                           {"max_distance", 0.0}}));
+  EXPECT_EQ(nlohmann::json::parse(run("stats --json " + kSample).out).count("repair"), 0u);
+  const fs::path features = dir_ / "features.ply";
+  const fs::path features_repaired = dir_ / "features_repaired.ply";
+  ASSERT_EQ(run("features " + kSample + " -o " + features.string()).exit_code, 0);
+  ASSERT_EQ(run("features --repair " + kSample + " -o " + features_repaired.string()).exit_code, 0);
+  EXPECT_EQ(slurp(features), slurp(features_repaired));
+  EXPECT_EQ(run("compare --repair " + kSample + " " + kSample).out, run("compare " + kSample + " " + kSample).out);
+}
+
 TEST_F(CliTest, CompareReportsDistanceAndQuality) {
   const CommandResult same = run("compare --json " + kSample + " " + kSample);
   ASSERT_EQ(same.exit_code, 0) << same.err;

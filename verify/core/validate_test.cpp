@@ -165,7 +165,7 @@ RC_GTEST_PROP(Validate, MovingAVertexOntoANeighbourGivesZeroAreaFaces, ()) {
   RC_ASSERT(reports(report, {face_text(soup, first) + " has zero area", "(and " + std::to_string(degenerate - 1) + " more"}));
 }
 
-RC_GTEST_PROP(Validate, AnUnweldedFaceSuggestsWelding, ()) {
+RC_GTEST_PROP(Validate, AnUnweldedFaceNotesTheCoincidentVertices, ()) {
   TriangleSoup soup = *any_mesh();
   const std::size_t f = any_face(soup);
   // Give face f its own copies of its three vertices: the surface is unchanged but no longer connected.
@@ -174,7 +174,40 @@ RC_GTEST_PROP(Validate, AnUnweldedFaceSuggestsWelding, ()) {
     v = static_cast<VertexIndex>(soup.positions.size() - 1);
   }
   const ValidationReport report = validate(soup);
-  RC_ASSERT(reports(report, {"is on the boundary", "the same position", "--weld"}));
+  // The library names the coincident pair; the advice naming a command-line option is the CLI's.
+  RC_ASSERT(reports(report, {"is on the boundary", "the same position", "may just be unwelded"}));
+  RC_ASSERT(!reports(report, {"--weld"}));
+  const auto boundary = std::find_if(report.details.begin(), report.details.end(),
+                                     [](const Problem& p) { return p.kind == ProblemKind::boundary_edge; });
+  RC_ASSERT(boundary != report.details.end());
+  RC_ASSERT(boundary->coincident.has_value());
+  const auto [low, high] = *boundary->coincident;
+  RC_ASSERT(low < high);
+  RC_ASSERT(soup.positions[low] == soup.positions[high]);
+}
+
+RC_GTEST_PROP(Validate, ProblemsComeInTheOrderOfTheirFixes, ()) {
+  // Unwelded (open, with coincident positions), and flat: the boundary is reported first, because
+  // repair needs a closed mesh; the details' kinds never go backwards in ProblemKind's order.
+  TriangleSoup soup = *closed_mesh();
+  const std::size_t f = any_face(soup);
+  const Triangle t = soup.triangles[f];
+  soup.positions[t[1]] = soup.positions[t[0]];  // faces on edge t0-t1 now have zero area
+  for (VertexIndex& v : soup.triangles[f]) {
+    soup.positions.push_back(soup.positions[v]);
+    v = static_cast<VertexIndex>(soup.positions.size() - 1);
+  }
+  const ValidationReport report = validate_input(soup);
+  RC_ASSERT(report.details.size() >= 2u);
+  RC_ASSERT(report.details.front().kind == ProblemKind::boundary_edge);
+  RC_ASSERT(report.details.front().coincident.has_value());
+  RC_ASSERT(std::any_of(report.details.begin(), report.details.end(),
+                        [](const Problem& p) { return p.kind == ProblemKind::zero_area; }));
+  for (std::size_t i = 1; i < report.details.size(); ++i) {
+    RC_ASSERT(report.details[i - 1].kind < report.details[i].kind);
+  }
+  RC_ASSERT(report.problems.size() == report.details.size());
+  for (std::size_t i = 0; i < report.details.size(); ++i) RC_ASSERT(report.problems[i] == report.details[i].message);
 }
 
 RC_GTEST_PROP(Validate, UnreferencedVerticesAreANoteNotAProblem, ()) {
