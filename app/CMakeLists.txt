@@ -1,3 +1,5 @@
-add_executable(mesh567 main.cpp stats_command.cpp remesh_command.cpp compare_command.cpp features_command.cpp)
+file(GLOB MESH567_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(mesh567 ${MESH567_APP_SOURCES})
 target_compile_options(mesh567 PRIVATE ${MESH567_WARNINGS})
+target_compile_definitions(mesh567 PRIVATE MESH567_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mesh567 PRIVATE mesh567_core mesh567_reference mesh567_optimized CLI11::CLI11)

@@ -13,16 +13,22 @@ int main(int argc, char** argv) {
   // as a signal that kills the process with a temporary file left behind.
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"mesh567: turn closed triangle meshes of any genus into 5-6-7 meshes"};
+  app.set_version_flag("--version", "mesh567 " MESH567_VERSION);
   app.require_subcommand(1);
   mesh567::app::add_stats_command(app);
   mesh567::app::add_remesh_command(app);
   mesh567::app::add_compare_command(app);
   mesh567::app::add_features_command(app);
+  mesh567::app::add_render_command(app);
+  mesh567::app::add_generate_command(app);
+  mesh567::app::add_check_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int status = app.exit(e);
     return status == 0 ? 0 : 2;
+  } catch (const mesh567::app::ConditionsFailed&) {
+    return 1;
   } catch (const mesh567::InputError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 1;

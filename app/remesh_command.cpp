@@ -7,10 +7,13 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "app/named_choice.hpp"
 #include "app/whole_number.hpp"
 #include "core/input_error.hpp"
 #include "core/io/atomic_file.hpp"
@@ -146,12 +149,15 @@ void add_remesh_command(CLI::App& app) {
       ->transform(whole_number("faces", "", 1, std::numeric_limits<std::uint64_t>::max()));
   command->add_flag("--no-decimate", args->no_decimate, "Skip decimation (faster, 9x the faces)");
   command->add_flag("--no-enhance", args->no_enhance, "Skip geometry enhancement");
-  const std::map<std::string, Stage> stages{{"low", Stage::low_valence},
-                                            {"subdivide", Stage::subdivide},
-                                            {"high", Stage::high_valence},
-                                            {"decimate", Stage::decimate}};
-  command->add_option("--stop-after", args->stop_after, "Stop after this stage")
-      ->transform(CLI::CheckedTransformer(stages, CLI::ignore_case));
+  const std::vector<std::pair<std::string, Stage>> stages{{"low", Stage::low_valence},
+                                                          {"subdivide", Stage::subdivide},
+                                                          {"high", Stage::high_valence},
+                                                          {"decimate", Stage::decimate}};
+  command
+      ->add_option("--stop-after", args->stop_after,
+                   "Stop after this stage: low (low-valence removal), subdivide, high (high-valence removal), decimate")
+      ->transform(named_choice(stages))
+      ->type_name(choice_names(stages));
   command->add_option("--alpha", args->options.alpha, "High-valence relaxation weight α")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -12,10 +12,12 @@
 #include "core/validate.hpp"
 #include "verify/support/brute_force_counts.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
-#include "verify/support/self_intersections.hpp"
+#include "core/generate/self_intersections.hpp"
 
 namespace mesh567::verify {
 namespace {
+
+using generate::first_self_intersection;
 
 //! Twice the smallest face area relative to the longest edge squared: 0 for a degenerate face.
 double worst_quality(const TriangleSoup& soup) {

@@ -20,7 +20,7 @@
 #include "reference/enhance.hpp"
 #include "reference/subdivide.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
-#include "verify/support/editable_mesh.hpp"
+#include "core/generate/editable_mesh.hpp"
 #include "verify/support/mesh_invariants.hpp"
 #include "verify/support/surface_distance.hpp"
 
@@ -67,7 +67,7 @@ rc::Gen<TriangleSoup> mesh_567() {
     const bool sphere = *rc::gen::arbitrary<bool>();
     const TriangleSoup base = sphere ? icosphere(*rc::gen::inRange(1, 3))
                                      : verify::torus(*rc::gen::inRange(12, 40), *rc::gen::inRange(8, 16));
-    verify::EditableMesh mesh(base);
+    generate::EditableMesh mesh(base);
     std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
     const int attempts = *rc::gen::inRange(0, static_cast<int>(base.triangles.size()) * 2);
     for (int i = 0; i < attempts; ++i) {

@@ -1,6 +1,6 @@
 #pragma once
 //! rapidcheck generators of closed, simplicial, consistently outward-oriented triangle meshes that are
-//! valid by construction, and the deterministic base shapes they start from.
+//! valid by construction, over the library's base shapes and random legal edits (core/generate/).
 //!
 //! Every generated mesh has non-degenerate, embedded geometry: no zero-area face, no two vertices at the
 //! same position, no two faces crossing (every edit is checked against the whole mesh), and for
@@ -14,6 +14,7 @@
 
 #include <ostream>
 
+#include "core/generate/closed_meshes.hpp"
 #include "core/triangle_soup.hpp"
 
 namespace mesh567::verify {
@@ -39,31 +40,15 @@ rc::Gen<TriangleSoup> several_components();
 //! closed_mesh(), stress_mesh() or several_components().
 rc::Gen<TriangleSoup> any_mesh();
 
-//! Regular solids centred at the origin, circumradius 1.
-TriangleSoup tetrahedron();
-TriangleSoup octahedron();
-TriangleSoup icosahedron();
-
-//! A ring of `apex_valence` (≥ 3) vertices on the unit circle in the z = 0 plane and two apices at
-//! z = ±1: the apices have valence apex_valence, the ring vertices valence 4.
-TriangleSoup bipyramid(int apex_valence);
-
-//! Genus 0: the octahedron with every face split into subdivisions² faces, projected onto the ellipsoid
-//! with radii (1, 0.8, 0.6). 8·subdivisions² faces; subdivisions ≥ 1.
-TriangleSoup ellipsoid(int subdivisions);
-
-//! Genus 1: a torus of radii 1 and 0.35, `major_segments` (≥ 3) around the axis and `minor_segments`
-//! (≥ 3) around the tube, each quad split into two faces.
-TriangleSoup torus(int major_segments, int minor_segments);
-
-//! Any genus ≥ 0: the boundary of a voxel plate with `genus` square holes in a row (each hole and each bar
-//! `resolution` ≥ 1 voxels wide, the plate `resolution` voxels thick), every square split into two faces
-//! and the vertices smoothed a little so the surface is not all right angles. Unit voxels.
-TriangleSoup pretzel(int genus, int resolution);
-
-//! The two soups side by side as one soup: b's vertex indices are offset by a's vertex count and b's
-//! positions by `offset`. Colours are kept only when both soups have them.
-TriangleSoup disjoint_union(const TriangleSoup& a, const TriangleSoup& b, const Vec3& offset);
+// The deterministic shapes live in the library (core/generate/closed_meshes.hpp), for `mesh567 generate`.
+using generate::bipyramid;
+using generate::disjoint_union;
+using generate::ellipsoid;
+using generate::icosahedron;
+using generate::octahedron;
+using generate::pretzel;
+using generate::tetrahedron;
+using generate::torus;
 
 }  // namespace mesh567::verify
 

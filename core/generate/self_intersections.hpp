@@ -8,7 +8,7 @@
 
 #include "core/triangle_soup.hpp"
 
-namespace mesh567::verify {
+namespace mesh567::generate {
 
 //! Whether triangles s (corners p) and t (corners q) intersect other than in what they share; the vertex
 //! ids say what is shared. Pairs sharing an edge, and coplanar overlaps, count as not crossing.
@@ -20,4 +20,4 @@ bool triangles_cross(const std::array<Vec3, 3>& p, const Triangle& s, const std:
 //! overlaps are not examined. Bounding boxes prune the pairs; worst case O(F²).
 std::optional<std::pair<std::size_t, std::size_t>> first_self_intersection(const TriangleSoup& soup);
 
-}  // namespace mesh567::verify
+}  // namespace mesh567::generate

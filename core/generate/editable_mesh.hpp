@@ -14,7 +14,7 @@
 
 #include "core/triangle_soup.hpp"
 
-namespace mesh567::verify {
+namespace mesh567::generate {
 
 //! How strict the geometric part of legality is. A face is acceptable when
 //! 2·area ≥ min_quality · (longest edge)², and an edited face may turn by at most acos(min_normal_dot)
@@ -111,4 +111,4 @@ class EditableMesh {
   std::size_t live_faces_ = 0;
 };
 
-}  // namespace mesh567::verify
+}  // namespace mesh567::generate

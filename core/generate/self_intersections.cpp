@@ -1,11 +1,11 @@
-#include "verify/support/self_intersections.hpp"
+#include "core/generate/self_intersections.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
 
-namespace mesh567::verify {
+namespace mesh567::generate {
 
 namespace {
 
@@ -99,4 +99,4 @@ std::optional<std::pair<std::size_t, std::size_t>> first_self_intersection(const
   return first;
 }
 
-}  // namespace mesh567::verify
+}  // namespace mesh567::generate

@@ -1,13 +1,13 @@
-#include "verify/support/editable_mesh.hpp"
+#include "core/generate/editable_mesh.hpp"
 
-#include "verify/support/self_intersections.hpp"
+#include "core/generate/self_intersections.hpp"
 
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
-namespace mesh567::verify {
+namespace mesh567::generate {
 
 namespace {
 
@@ -369,4 +369,4 @@ VertexIndex EditableMesh::add_vertex(const Vec3& p) {
   return static_cast<VertexIndex>(positions_.size() - 1);
 }
 
-}  // namespace mesh567::verify
+}  // namespace mesh567::generate

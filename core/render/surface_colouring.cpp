@@ -1,0 +1,87 @@
+#include "core/render/surface_colouring.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <utility>
+#include <vector>
+
+#include "core/feature_vertices.hpp"
+
+namespace mesh567::render {
+namespace {
+
+constexpr Rgb kPlain{205, 205, 205};
+constexpr Rgb kFeature{220, 40, 30};
+
+Rgb mix(Rgb a, Rgb b, double t) {
+  const auto channel = [t](std::uint8_t p, std::uint8_t q) {
+    return static_cast<std::uint8_t>(std::lround(p + t * (q - p)));
+  };
+  return {channel(a.r, b.r), channel(a.g, b.g), channel(a.b, b.b)};
+}
+
+double corner_angle(const Vec3& at, const Vec3& p, const Vec3& q) {
+  const Vec3 u = p - at;
+  const Vec3 v = q - at;
+  return std::atan2(norm(cross(u, v)), dot(u, v));
+}
+
+}  // namespace
+
+SurfaceColours valence_colours(const TriangleSoup& soup) {
+  std::vector<std::pair<VertexIndex, VertexIndex>> edges;
+  edges.reserve(3 * soup.triangles.size());
+  for (const Triangle& t : soup.triangles) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      const VertexIndex a = t[c];
+      const VertexIndex b = t[(c + 1) % 3];
+      if (a != b) edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<int> valence(soup.positions.size(), 0);
+  for (const auto& [a, b] : edges) {
+    ++valence[a];
+    ++valence[b];
+  }
+  SurfaceColours colours;
+  colours.per_vertex.reserve(valence.size());
+  for (const int v : valence) colours.per_vertex.push_back(kValenceClasses[valence_class(v)].colour);
+  return colours;
+}
+
+SurfaceColours feature_colours(const TriangleSoup& soup, double rigidity) {
+  const std::vector<bool> features = feature_vertices(soup, rigidity);
+  SurfaceColours colours;
+  colours.per_vertex.reserve(features.size());
+  for (const bool feature : features) colours.per_vertex.push_back(feature ? kFeature : kPlain);
+  return colours;
+}
+
+SurfaceColours quality_colours(const TriangleSoup& soup) {
+  constexpr Rgb red{215, 30, 30};
+  constexpr Rgb yellow{240, 205, 40};
+  constexpr Rgb green{50, 170, 80};
+  SurfaceColours colours;
+  colours.per_face.reserve(soup.triangles.size());
+  for (const Triangle& t : soup.triangles) {
+    const Vec3& a = soup.positions[t[0]];
+    const Vec3& b = soup.positions[t[1]];
+    const Vec3& c = soup.positions[t[2]];
+    const double smallest = std::min({corner_angle(a, b, c), corner_angle(b, c, a), corner_angle(c, a, b)});
+    const double share = std::clamp(smallest / (std::numbers::pi / 3.0), 0.0, 1.0);
+    colours.per_face.push_back(share < 0.5 ? mix(red, yellow, 2.0 * share) : mix(yellow, green, 2.0 * share - 1.0));
+  }
+  return colours;
+}
+
+SurfaceColours plain_colours(const TriangleSoup& soup) {
+  SurfaceColours colours;
+  colours.per_face.assign(soup.triangles.size(), kPlain);
+  return colours;
+}
+
+}  // namespace mesh567::render
