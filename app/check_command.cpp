@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -8,6 +10,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/whole_number.hpp"
 #include "core/input_error.hpp"
 #include "core/io/read_mesh.hpp"
 #include "core/mesh_stats.hpp"
@@ -22,6 +25,7 @@ struct CheckArguments {
   std::string output;
   double max_hausdorff = 0.01;
   bool json = false;
+  std::uint64_t samples = metrics::SamplingOptions{}.face_sample_budget;
 };
 
 struct Condition {
@@ -65,8 +69,9 @@ Condition valences_567(const TriangleSoup& soup) {
               (outside > 1 ? " (" + std::to_string(outside - 1) + " more outside 5-7)" : "")};
 }
 
-std::vector<Condition> conditions(const TriangleSoup& in, const TriangleSoup& out, double max_hausdorff,
+std::vector<Condition> conditions(const TriangleSoup& in, const TriangleSoup& out, const CheckArguments& args,
                                   metrics::SurfaceDistance& distance) {
+  const double max_hausdorff = args.max_hausdorff;
   std::vector<Condition> result;
   const ValidationReport validation = validate(out);
   std::string problems;
@@ -84,7 +89,9 @@ std::vector<Condition> conditions(const TriangleSoup& in, const TriangleSoup& ou
   result.push_back({"genus", same_genus,
                     (validation.valid ? "" : "OUT is not a closed manifold; ") + std::string("genus per component ") +
                         list(out_genus) + ", IN's " + list(in_genus)});
-  distance = metrics::surface_distance(in, out);
+  metrics::SurfaceDistanceOptions options;
+  options.sampling.face_sample_budget = args.samples;
+  distance = metrics::surface_distance(in, out, options);
   std::ostringstream detail;
   detail << "relative Hausdorff distance " << distance.relative << (distance.relative <= max_hausdorff ? " <= " : " > ")
          << max_hausdorff;
@@ -104,7 +111,7 @@ void run_check(const CheckArguments& args) {
   if (!in_validation.valid) throw InputError({args.input, std::nullopt, std::nullopt}, in_validation.problems.front());
   const ReadReport out = read_mesh(args.output);
   metrics::SurfaceDistance distance;
-  const std::vector<Condition> checked = conditions(in.soup, out.soup, args.max_hausdorff, distance);
+  const std::vector<Condition> checked = conditions(in.soup, out.soup, args, distance);
   const bool passed = std::all_of(checked.begin(), checked.end(), [](const Condition& c) { return c.passed; });
   if (args.json) {
     nlohmann::json json;
@@ -137,6 +144,9 @@ void add_check_command(CLI::App& app) {
       ->add_option("--max-hausdorff", args->max_hausdorff,
                    "Largest allowed symmetric Hausdorff distance, relative to IN's bounding-box diagonal")
       ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  command->add_option("--samples", args->samples, "Face samples spread over each surface, by area")
+      ->transform(whole_number("samples", "", 0, std::numeric_limits<std::uint64_t>::max()))
       ->capture_default_str();
   command->add_flag("--json", args->json, R"(Print {"passed", "conditions": [{name, passed, detail}], "hausdorff"})");
   command->callback([args] { run_check(*args); });
