@@ -38,6 +38,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/optimized/CMakeLists.txt)
   add_subdirectory(optimized)
 endif()
 add_subdirectory(app)
+add_subdirectory(mesh567)
 
 if(MESH567_BUILD_TESTS)
   find_package(GTest REQUIRED)
