@@ -47,6 +47,12 @@ if(MESH567_BUILD_TESTS)
   add_subdirectory(verify)
 endif()
 
+# After the tests: the bindings register their pytest run with ctest.
+option(MESH567_BUILD_PYTHON "Build the Python bindings (pybind11)" ON)
+if(MESH567_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 add_subdirectory(fuzz)
 
 if(MESH567_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
