@@ -14,6 +14,7 @@
 
 #include "app/commands.hpp"
 #include "app/named_choice.hpp"
+#include "app/progress_display.hpp"
 #include "app/whole_number.hpp"
 #include "core/input_error.hpp"
 #include "core/io/atomic_file.hpp"
@@ -65,6 +66,32 @@ void require_writable_folder(const std::filesystem::path& output) {
   if (error) throw OutputError("cannot write " + output.string() + ": " + folder.string() + ": " + error.message());
 }
 
+//! The path and, when it is large enough to take a while, its size: "bunny.off (45.2 MB)".
+std::string described(const std::string& path) {
+  std::error_code error;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, error);
+  if (error || bytes < 1'000'000) return path;
+  char size[32];
+  std::snprintf(size, sizeof size, " (%.1f MB)", static_cast<double>(bytes) / 1e6);
+  return path + size;
+}
+
+//! The stage that runs after `finished`, if the options run one.
+std::optional<Stage> next_stage(const std::string& finished, const RemeshOptions& options) {
+  constexpr Stage order[] = {Stage::low_valence, Stage::subdivide, Stage::high_valence, Stage::decimate,
+                             Stage::enhance};
+  bool after = false;
+  for (const Stage stage : order) {
+    if (after) {
+      if ((stage == Stage::decimate && !options.decimate) || (stage == Stage::enhance && !options.enhance)) continue;
+      return stage;
+    }
+    after = finished == stage_name(stage);
+    if (after && options.stop_after == stage) return std::nullopt;
+  }
+  return std::nullopt;
+}
+
 void run_remesh(RemeshArguments args) {
   if (same_file(args.input, args.output) && !args.force) {
     throw CLI::ValidationError("-o", "the output " + args.output + " is the input; pass --force to overwrite it");
@@ -79,7 +106,10 @@ void run_remesh(RemeshArguments args) {
   ReadOptions read_options;
   read_options.weld = args.weld;
   read_options.max_faces = args.max_faces;
+  ProgressDisplay display(!args.quiet && ProgressDisplay::stderr_is_terminal());
+  display.begin("reading " + described(args.input));
   ReadReport report = read_mesh(args.input, read_options);
+  display.idle();
   const std::size_t dropped = drop_unreferenced_vertices(report.soup);
   if (dropped > 0) std::cerr << "note: " << args.input << ": " << dropped << " unreferenced vertices dropped\n";
   const ValidationReport validation = validate_input(report.soup);
@@ -93,16 +123,23 @@ void run_remesh(RemeshArguments args) {
   options.enhance = !args.no_enhance;
   options.stop_after = args.stop_after;
   if (!args.quiet) {
-    options.on_stage = [](const StageReport& stage) {
-      std::fprintf(stderr, "%-10s %9.3f s  %10zu vertices  %10zu faces\n", stage.name.c_str(), stage.seconds,
-                   stage.vertices, stage.faces);
+    options.on_stage = [&display, &options](const StageReport& stage) {
+      char line[128];
+      std::snprintf(line, sizeof line, "%-10s %9.3f s  %10zu vertices  %10zu faces\n", stage.name.c_str(),
+                    stage.seconds, stage.vertices, stage.faces);
+      display.print(line);
+      if (const std::optional<Stage> next = next_stage(stage.name, options)) display.begin(stage_name(*next));
     };
+    options.on_progress = [&display](const ProgressUpdate& update) { display.update(update); };
   }
+  // The pipeline analyses the input (features, surface stars) before its first stage starts.
+  display.begin(std::string("analysing the input, then ") + stage_name(Stage::low_valence));
   // Both implementations produce the same mesh (the differential tests prove it); optimized is faster.
   const RemeshResult result = args.implementation == "reference" ? reference::remesh(report.soup, options)
                                                                  : optimized::remesh(report.soup, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+  display.begin("measuring");
   const MeshStats input_stats = compute_stats(report.soup);
   const MeshStats output_stats = compute_stats(result.mesh);
   if (!args.stats_json.empty()) {
@@ -124,12 +161,14 @@ void run_remesh(RemeshArguments args) {
     // The statistics go first and the mesh last: a failure on either leaves no new output behind.
     write_file_atomically(args.stats_json, json.dump(2) + "\n");
   }
+  display.begin("writing " + args.output);
   try {
     write_mesh(args.output, result.mesh);
   } catch (...) {
     if (!args.stats_json.empty()) std::filesystem::remove(args.stats_json);
     throw;
   }
+  display.idle();
   if (!args.quiet) {
     std::cout << to_text(output_stats) << "stop reason: " << result.stop_reason << "\n";
   }
