@@ -10,9 +10,7 @@ namespace {
 
 constexpr int kGlyphWidth = 5;
 constexpr int kGlyphHeight = 7;
-constexpr int kPixel = 2;  // each font pixel is a 2×2 block, readable on a small picture
-constexpr int kRow = kGlyphHeight * kPixel + 6;
-constexpr int kPad = 6;
+constexpr int kLargeFrom = 400;
 constexpr Rgb kInk{30, 30, 30};
 constexpr Rgb kPanel{255, 255, 255};
 constexpr Rgb kFrame{120, 120, 120};
@@ -45,7 +43,7 @@ void fill(Image& image, int x0, int y0, int w, int h, Rgb colour) {
   }
 }
 
-void draw_text(Image& image, int x0, int y0, std::string_view text) {
+void draw_text(Image& image, int x0, int y0, std::string_view text, int pixel) {
   for (const char symbol : text) {
     const auto glyph =
         std::find_if(kFont.begin(), kFont.end(), [symbol](const Glyph& g) { return g.symbol == symbol; });
@@ -53,31 +51,42 @@ void draw_text(Image& image, int x0, int y0, std::string_view text) {
       for (int r = 0; r < kGlyphHeight; ++r) {
         for (int c = 0; c < kGlyphWidth; ++c) {
           if (glyph->rows[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] == '#') {
-            fill(image, x0 + c * kPixel, y0 + r * kPixel, kPixel, kPixel, kInk);
+            fill(image, x0 + c * pixel, y0 + r * pixel, pixel, pixel, kInk);
           }
         }
       }
     }
-    x0 += (kGlyphWidth + 1) * kPixel;
+    x0 += (kGlyphWidth + 1) * pixel;
   }
 }
 
 }  // namespace
 
-void draw_legend(Image& image, const std::vector<LegendEntry>& entries) {
-  if (entries.empty()) return;
+int legend_scale(int width, int height) { return std::min(width, height) >= kLargeFrom ? 2 : 1; }
+
+int legend_width(const std::vector<LegendEntry>& entries, int scale) {
+  if (entries.empty()) return 0;
   std::size_t longest = 0;
   for (const LegendEntry& e : entries) longest = std::max(longest, e.label.size());
-  const int swatch = kGlyphHeight * kPixel;
-  const int width = kPad + swatch + kPad + static_cast<int>(longest) * (kGlyphWidth + 1) * kPixel + kPad;
-  const int height = kPad + static_cast<int>(entries.size()) * kRow - 6 + kPad;
+  const int pad = 3 * scale;
+  return pad + kGlyphHeight * scale + pad + static_cast<int>(longest) * (kGlyphWidth + 1) * scale + pad;
+}
+
+void draw_legend(Image& image, const std::vector<LegendEntry>& entries) {
+  if (entries.empty()) return;
+  const int scale = legend_scale(image.width, image.height);
+  const int pad = 3 * scale;
+  const int swatch = kGlyphHeight * scale;
+  const int row = swatch + pad;
+  const int width = legend_width(entries, scale);
+  const int height = pad + static_cast<int>(entries.size()) * row;
   fill(image, 0, 0, width + 1, height + 1, kFrame);
   fill(image, 0, 0, width, height, kPanel);
-  int y = kPad;
+  int y = pad;
   for (const LegendEntry& e : entries) {
-    fill(image, kPad, y, swatch, swatch, e.colour);
-    draw_text(image, kPad + swatch + kPad, y, e.label);
-    y += kRow;
+    fill(image, pad, y, swatch, swatch, e.colour);
+    draw_text(image, pad + swatch + pad, y, e.label, scale);
+    y += row;
   }
 }
 

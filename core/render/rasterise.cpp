@@ -50,15 +50,15 @@ Projection frame(const TriangleSoup& soup, const RenderOptions& options) {
     }
   }
   const double border = options.margin * std::min(options.width, options.height);
-  const double usable_w = options.width - 2.0 * border;
+  const double usable_w = options.width - options.inset_left - 2.0 * border;
   const double usable_h = options.height - 2.0 * border;
   const double extent_x = max_x - min_x;
   const double extent_y = max_y - min_y;
   const double sx = extent_x > 0.0 ? usable_w / extent_x : std::numeric_limits<double>::infinity();
   const double sy = extent_y > 0.0 ? usable_h / extent_y : std::numeric_limits<double>::infinity();
   p.scale = std::min(sx, sy);
-  if (!std::isfinite(p.scale)) p.scale = 1.0;
-  p.offset_x = 0.5 * options.width - p.scale * 0.5 * (min_x + max_x);
+  if (!std::isfinite(p.scale) || p.scale <= 0.0) p.scale = 1.0;
+  p.offset_x = options.inset_left + 0.5 * (options.width - options.inset_left) - p.scale * 0.5 * (min_x + max_x);
   p.offset_y = 0.5 * options.height + p.scale * 0.5 * (min_y + max_y);
   return p;
 }

@@ -35,6 +35,8 @@ struct RenderOptions {
   bool shade = true;
   //! Share of the image's smaller side left empty around the mesh's projected bounding box.
   double margin = 0.05;
+  //! Pixels at the image's left edge kept free of the mesh (for a legend), besides the margin.
+  int inset_left = 0;
   Rgb background{255, 255, 255};
 };
 
@@ -52,8 +54,9 @@ struct Projection {
   double depth(const Vec3& p) const { return dot(p, towards_camera); }
 };
 
-//! The projection that centres the referenced vertices' projected bounding box in the image and scales it
-//! to fill the image less the margin (the whole mesh is in the picture). Precondition: some face.
+//! The projection that centres the referenced vertices' projected bounding box in the image less the left
+//! inset and scales it to fill that less the margin (the whole mesh is in the picture). Precondition: some
+//! face.
 Projection frame(const TriangleSoup& soup, const RenderOptions& options);
 
 //! Draws every face of `soup` (indices in range, finite positions; see require_measurable) in `colours`.

@@ -25,12 +25,16 @@ SurfaceColours colours_for(const TriangleSoup& soup, const PictureOptions& optio
 }  // namespace
 
 Image render_mesh(const TriangleSoup& soup, const PictureOptions& options) {
-  Image image = rasterise(soup, colours_for(soup, options), options.render);
+  std::vector<LegendEntry> legend;
   if (options.colours == ColourScheme::valence && options.legend) {
-    std::vector<LegendEntry> entries;
-    for (const ValenceClass& c : kValenceClasses) entries.push_back({c.colour, c.label});
-    draw_legend(image, entries);
+    for (const ValenceClass& c : kValenceClasses) legend.push_back({c.colour, c.label});
   }
+  // The mesh is framed beside the legend, never under it.
+  RenderOptions render = options.render;
+  const int width = legend_width(legend, legend_scale(render.width, render.height));
+  if (width < render.width / 3) render.inset_left = width;
+  Image image = rasterise(soup, colours_for(soup, options), render);
+  draw_legend(image, legend);
   return image;
 }
 
