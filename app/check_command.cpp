@@ -16,6 +16,7 @@
 #include "core/mesh_stats.hpp"
 #include "core/metrics/surface_distance.hpp"
 #include "core/validate.hpp"
+#include "core/vertex_valences.hpp"
 
 namespace mesh567::app {
 namespace {
@@ -43,18 +44,7 @@ std::string list(std::vector<long> values) {
 
 //! The first vertex (by index) whose valence (distinct neighbours) is outside 5..7, and how many there are.
 Condition valences_567(const TriangleSoup& soup) {
-  std::vector<std::pair<VertexIndex, VertexIndex>> edges;
-  for (const Triangle& t : soup.triangles) {
-    for (std::size_t c = 0; c < 3; ++c)
-      edges.emplace_back(std::min(t[c], t[(c + 1) % 3]), std::max(t[c], t[(c + 1) % 3]));
-  }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  std::vector<int> valence(soup.positions.size(), 0);
-  for (const auto& [a, b] : edges) {
-    ++valence[a];
-    ++valence[b];
-  }
+  const std::vector<int> valence = vertex_valences(soup);
   std::size_t outside = 0;
   std::size_t first = 0;
   for (std::size_t v = valence.size(); v-- > 0;) {

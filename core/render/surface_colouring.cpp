@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
-#include <utility>
 #include <vector>
 
 #include "core/feature_vertices.hpp"
+#include "core/vertex_valences.hpp"
 
 namespace mesh567::render {
 namespace {
@@ -31,22 +31,7 @@ double corner_angle(const Vec3& at, const Vec3& p, const Vec3& q) {
 }  // namespace
 
 SurfaceColours valence_colours(const TriangleSoup& soup) {
-  std::vector<std::pair<VertexIndex, VertexIndex>> edges;
-  edges.reserve(3 * soup.triangles.size());
-  for (const Triangle& t : soup.triangles) {
-    for (std::size_t c = 0; c < 3; ++c) {
-      const VertexIndex a = t[c];
-      const VertexIndex b = t[(c + 1) % 3];
-      if (a != b) edges.emplace_back(std::min(a, b), std::max(a, b));
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  std::vector<int> valence(soup.positions.size(), 0);
-  for (const auto& [a, b] : edges) {
-    ++valence[a];
-    ++valence[b];
-  }
+  const std::vector<int> valence = vertex_valences(soup);
   SurfaceColours colours;
   colours.per_vertex.reserve(valence.size());
   for (const int v : valence) colours.per_vertex.push_back(kValenceClasses[valence_class(v)].colour);
