@@ -47,9 +47,10 @@ if(MESH567_BUILD_TESTS)
   add_subdirectory(verify)
 endif()
 
-# After the tests: the bindings register their pytest run with ctest.
+# After the tests: the bindings register their pytest run with ctest. A sanitized module could not be
+# loaded into an uninstrumented interpreter, so sanitized builds leave it out.
 option(MESH567_BUILD_PYTHON "Build the Python bindings (pybind11)" ON)
-if(MESH567_BUILD_PYTHON)
+if(MESH567_BUILD_PYTHON AND NOT MESH567_SANITIZE)
   add_subdirectory(python)
 endif()
 

@@ -31,8 +31,7 @@ target_compile_options(mesh567_python PRIVATE ${MESH567_WARNINGS})
 target_link_libraries(mesh567_python PRIVATE mesh567::mesh567)
 target_compile_definitions(mesh567_python PRIVATE MESH567_VERSION="${PROJECT_VERSION}")
 
-# Sanitized builds cannot be loaded into an uninstrumented interpreter; the Release suite runs the tests.
-if(MESH567_BUILD_TESTS AND NOT MESH567_SANITIZE)
+if(MESH567_BUILD_TESTS)
   add_test(NAME python_bindings
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_bindings PROPERTIES TIMEOUT 300 ENVIRONMENT
