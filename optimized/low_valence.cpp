@@ -4,20 +4,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "optimized/patterns.hpp"
+#include "core/patterns/low_valence_patterns.hpp"
+#include "core/phases/provenance.hpp"
 
 namespace mesh567::optimized {
 namespace {
 
 using Host = std::array<Index, 3>;
-using Weights = std::array<Rational, 3>;
-
-std::size_t slot(const Host& host, Index vertex) {
-  for (std::size_t k = 0; k < 3; ++k) {
-    if (host[k] == vertex) return k;
-  }
-  throw std::logic_error("vertex " + std::to_string(vertex) + " is not a corner of its host face");
-}
 
 class StarRefiner {
  public:
@@ -27,7 +20,7 @@ class StarRefiner {
   }
 
   //! Applies `pattern` at v; returns the link x_0 .. x_n-1, the only old vertices whose valence changes.
-  std::vector<Index> refine(Index v, const Pattern& pattern) {
+  std::vector<Index> refine(Index v, const LowValencePattern& pattern) {
     const Index start = link_start(v, pattern.n);
     const auto n = static_cast<std::size_t>(pattern.n);
     std::vector<Index> local{v};
@@ -84,42 +77,14 @@ class StarRefiner {
     return best;
   }
 
-  Weights weights_in(const Host& host, Index vertex) const {
-    Weights w;
-    if (vertex < result_.input_vertices) {
-      w[slot(host, vertex)] = Rational(1);
-      return w;
-    }
-    const Provenance& p = result_.provenance[vertex - result_.input_vertices];
-    for (std::size_t k = 0; k < 3; ++k) {
-      if (p.bary[k].sign() != 0) w[slot(host, p.host[k])] = p.bary[k];
-    }
-    return w;
-  }
-
   Index add_point(const std::vector<Index>& local, const std::vector<Host>& sector_host, const PatternPoint& point) {
     const auto s = static_cast<std::size_t>(point.sector);
     const std::size_t n = sector_host.size();
     const Host& host = sector_host[s];
-    const std::array<Index, 3> corners{local[0], local[1 + s], local[1 + (s + 1) % n]};
-    Provenance provenance{host, {}};
-    // Zero terms are skipped: exact, and most are zero (spoke points, input corners).
-    for (std::size_t c = 0; c < 3; ++c) {
-      if (point.bary[c].sign() == 0) continue;
-      const Weights w = weights_in(host, corners[c]);
-      for (std::size_t k = 0; k < 3; ++k) {
-        if (w[k].sign() != 0) provenance.bary[k] += point.bary[c] * w[k];
-      }
-    }
-    // ALGORITHM.md §1.5: input positions weighted in ascending host order, left to right.
-    const Vec3 a = mesh_.position(host[0]);
-    const Vec3 b = mesh_.position(host[1]);
-    const Vec3 c = mesh_.position(host[2]);
-    const double wa = provenance.bary[0].to_double();
-    const double wb = provenance.bary[1].to_double();
-    const double wc = provenance.bary[2].to_double();
-    const Index added =
-        mesh_.add_vertex({wa * a.x + wb * b.x + wc * c.x, wa * a.y + wb * b.y + wc * c.y, wa * a.z + wb * b.z + wc * c.z});
+    const Provenance provenance = compose_provenance(host, point.bary, {local[0], local[1 + s], local[1 + (s + 1) % n]},
+                                                     static_cast<Index>(result_.input_vertices), result_.provenance);
+    const Index added = mesh_.add_vertex(
+        provenance_position(provenance, mesh_.position(host[0]), mesh_.position(host[1]), mesh_.position(host[2])));
     result_.provenance.push_back(provenance);
     return added;
   }
@@ -143,8 +108,8 @@ LowValenceResult remove_low_valence(HalfEdgeMesh& mesh) {
   result.input_vertices = mesh.vertex_slots();
   // Valences of the vertices still to visit; a pattern changes only its centre's and link's.
   std::vector<Index> valence = mesh.valences();
-  const Pattern& pattern3 = valence3_pattern();
-  const Pattern& pattern4 = valence4_pattern();
+  const LowValencePattern& pattern3 = valence3_pattern();
+  const LowValencePattern& pattern4 = valence4_pattern();
   // Valences never decrease (§1.3), so at most the vertices of valence 3 or 4 now get a pattern: room
   // for all of them, so that the arrays are not copied as they grow. A pattern with k new points and t
   // triangles over a star of n faces adds k vertices, t - n faces and, Euler's formula being kept, k + t - n
@@ -153,7 +118,7 @@ LowValenceResult remove_low_valence(HalfEdgeMesh& mesh) {
   std::size_t faces = 0;
   for (Index i = 0; i < result.input_vertices; ++i) {
     if (valence[i] != 3 && valence[i] != 4) continue;
-    const Pattern& pattern = valence[i] == 3 ? pattern3 : pattern4;
+    const LowValencePattern& pattern = valence[i] == 3 ? pattern3 : pattern4;
     vertices += pattern.points.size();
     faces += pattern.triangles.size() - static_cast<std::size_t>(pattern.n);
   }
