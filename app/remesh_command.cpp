@@ -127,7 +127,13 @@ void run_remesh(RemeshArguments args) {
       std::snprintf(line, sizeof line, "%-10s %9.3f s  %10zu vertices  %10zu faces\n", stage.name.c_str(),
                     stage.seconds, stage.vertices, stage.faces);
       display.print(line);
-      if (const std::optional<Stage> next = next_stage(stage.name, options)) display.begin(stage_name(*next));
+      const std::optional<Stage> next = next_stage(stage.name, options);
+      // Enhancement reports at the end of each iteration; until the first, the line says which one runs.
+      if (next == Stage::enhance) {
+        display.begin("enhance    iteration 1 of " + std::to_string(options.iterations));
+      } else if (next) {
+        display.begin(stage_name(*next));
+      }
     };
     options.on_progress = [&display](const ProgressUpdate& update) { display.update(update); };
   }
