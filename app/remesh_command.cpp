@@ -133,6 +133,8 @@ void run_remesh(RemeshArguments args) {
         display.begin("enhance    iteration 1 of " + std::to_string(options.iterations));
       } else if (next) {
         display.begin(stage_name(*next));
+      } else {
+        display.idle();
       }
     };
     options.on_progress = [&display](const ProgressUpdate& update) { display.update(update); };
