@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/input_options.hpp"
 #include "app/whole_number.hpp"
-#include "core/input_error.hpp"
 #include "core/io/read_mesh.hpp"
 #include "core/mesh_stats.hpp"
 #include "core/metrics/surface_distance.hpp"
@@ -24,6 +24,7 @@ namespace {
 struct CheckArguments {
   std::string input;
   std::string output;
+  InputArguments input_options;
   double max_hausdorff = 0.01;
   bool json = false;
   std::uint64_t samples = metrics::SamplingOptions{}.face_sample_budget;
@@ -95,10 +96,8 @@ std::vector<Condition> conditions(const TriangleSoup& in, const TriangleSoup& ou
 }
 
 void run_check(const CheckArguments& args) {
-  ReadReport in = read_mesh(args.input);
-  drop_unreferenced_vertices(in.soup);
-  const ValidationReport in_validation = validate(in.soup);
-  if (!in_validation.valid) throw InputError({args.input, std::nullopt, std::nullopt}, in_validation.problems.front());
+  const LoadedInput in = load_command_input(args.input, args.input_options, true);
+  // OUT is checked as it is in its file: no welding, no repair, unreferenced vertices count against it.
   const ReadReport out = read_mesh(args.output);
   metrics::SurfaceDistance distance;
   const std::vector<Condition> checked = conditions(in.soup, out.soup, args, distance);
@@ -128,7 +127,8 @@ void add_check_command(CLI::App& app) {
       "check",
       "Exit 0 when OUT is a 5-6-7 remeshing of IN: a closed manifold, every valence 5-7, IN's genus per component, "
       "within --max-hausdorff of IN; else 1, naming each failed condition");
-  command->add_option("IN", args->input, "The original mesh (.obj .off .ply .stl)")->required();
+  command->add_option("IN", args->input, "The original mesh (.obj .off .ply .stl); --weld, --repair apply to it")
+      ->required();
   command->add_option("OUT", args->output, "The remeshed mesh to check")->required();
   command
       ->add_option("--max-hausdorff", args->max_hausdorff,

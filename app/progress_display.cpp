@@ -112,8 +112,10 @@ void ProgressDisplay::draw_locked() {
   } else {
     line = label_ + "   " + seconds_text(std::chrono::duration<double>(now - started_).count());
   }
-  // Carriage return, the line, and "erase to the end of the line" for what a longer line left behind.
-  std::fprintf(stderr, "\r%s\x1b[K", line.c_str());
+  // Carriage return, the line, "erase to the end of the line" for what a longer line left behind, and back
+  // to the line's start: a note written to stderr meanwhile (by the input loader) overwrites the line
+  // rather than running on after it.
+  std::fprintf(stderr, "\r%s\x1b[K\r", line.c_str());
   std::fflush(stderr);
   shown_ = true;
 }

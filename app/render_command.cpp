@@ -5,9 +5,9 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/input_options.hpp"
 #include "app/named_choice.hpp"
 #include "core/io/output_error.hpp"
-#include "core/io/read_mesh.hpp"
 #include "core/render/render_mesh.hpp"
 #include "core/render/write_png.hpp"
 
@@ -22,16 +22,15 @@ struct RenderArguments {
   std::array<int, 2> size{render::RenderOptions{}.width, render::RenderOptions{}.height};
   bool edges = false;
   double rigidity = render::PictureOptions{}.rigidity;
-  bool weld = false;
+  InputArguments input_options;
 };
 
 void run_render(const RenderArguments& args) {
   if (std::filesystem::path(args.output).extension() != ".png") {
     throw CLI::ValidationError("-o", "the output must end in .png: " + args.output);
   }
-  ReadOptions read_options;
-  read_options.weld = args.weld;
-  const ReadReport report = read_mesh(args.input, read_options);
+  // Any mesh that reads is drawn, valid or not: a picture is a way to see what is wrong.
+  const LoadedInput input = load_command_input(args.input, args.input_options, false);
   render::PictureOptions options;
   options.colours = args.colours;
   options.rigidity = args.rigidity;
@@ -39,7 +38,7 @@ void run_render(const RenderArguments& args) {
   options.render.width = args.size[0];
   options.render.height = args.size[1];
   options.render.edges = args.edges;
-  render::write_png(args.output, render::render_mesh(report.soup, options));
+  render::write_png(args.output, render::render_mesh(input.soup, options));
 }
 
 }  // namespace
@@ -72,7 +71,7 @@ void add_render_command(CLI::App& app) {
   command->add_option("--rigidity", args->rigidity, "Feature threshold r for --color features")
       ->check(CLI::Range(-1.0, 1.0))
       ->capture_default_str();
-  command->add_flag("--weld", args->weld, "Merge exactly coincident vertices of indexed formats first");
+  add_input_options(*command, args->input_options);
   command->callback([args] { run_render(*args); });
 }
 
