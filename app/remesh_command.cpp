@@ -84,8 +84,8 @@ void run_remesh(RemeshArguments args) {
     };
   }
   // Both implementations produce the same mesh (the differential tests prove it); optimized is faster.
-  const RemeshResult result = args.implementation == "reference" ? reference::remesh(input.soup, options)
-                                                                 : optimized::remesh(input.soup, options);
+  const RemeshResult result = args.implementation == "reference" ? reference::remesh(input, options)
+                                                                 : optimized::remesh(input, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   const MeshStats input_stats = compute_stats(input.soup);

@@ -21,7 +21,9 @@ double peak_rss_mb() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
-template <typename Remesh>
+// A function pointer, so that naming remesh picks its soup overload.
+using Remesh = RemeshResult (*)(const TriangleSoup&, const RemeshOptions&);
+
 void run(benchmark::State& state, const TriangleSoup& input, Remesh remesh, unsigned threads = 0) {
   if (input.triangles.empty()) {
     state.SkipWithError("input missing");

@@ -5,6 +5,7 @@
 //! (reference/remesh.cpp, optimized/remesh.cpp).
 
 #include <chrono>
+#include <stdexcept>
 #include <string>
 
 #include "core/phases/convert.hpp"
@@ -23,11 +24,14 @@ namespace mesh567 {
 //!   ConversionResult convert_to_567(Mesh&, const ConvertOptions&, const AfterPhase&);
 //!   DecimateResult decimate(Mesh&, const DecimateOptions&);
 //!   EnhanceResult enhance(Mesh&, const InputSurface&, const EnhanceOptions&);
-//! The input is analysed once (validation, feature vertices, surface stars) and handed to decimation and
-//! enhancement. Throws std::invalid_argument when validate_input rejects the input.
+//! `surface` is the input's analysis (validation, feature vertices, surface stars), built once by the
+//! caller and handed to decimation and enhancement; it must be built from `input` at options.rigidity
+//! (std::invalid_argument otherwise).
 template <class Phases>
-RemeshResult run_remesh_pipeline(const TriangleSoup& input, const RemeshOptions& options) {
-  const InputSurface surface(input, options.rigidity);
+RemeshResult run_remesh_pipeline(const TriangleSoup& input, const InputSurface& surface, const RemeshOptions& options) {
+  if (surface.rigidity() != options.rigidity || surface.positions().size() != input.positions.size()) {
+    throw std::invalid_argument("remesh: the input's analysis was built for another input or rigidity");
+  }
   RemeshResult result;
   typename Phases::Mesh mesh = Phases::from_soup(input);
   auto stage_start = std::chrono::steady_clock::now();

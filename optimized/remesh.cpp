@@ -33,7 +33,11 @@ struct OptimizedPhases {
 }  // namespace
 
 RemeshResult remesh(const TriangleSoup& input, const RemeshOptions& options) {
-  return run_remesh_pipeline<OptimizedPhases>(input, options);
+  return run_remesh_pipeline<OptimizedPhases>(input, InputSurface(input, options.rigidity), options);
+}
+
+RemeshResult remesh(const LoadedInput& input, const RemeshOptions& options) {
+  return run_remesh_pipeline<OptimizedPhases>(input.soup, InputSurface(input.soup, input.validation, options.rigidity), options);
 }
 
 }  // namespace mesh567::optimized

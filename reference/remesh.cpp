@@ -42,7 +42,11 @@ struct ReferencePhases {
 }  // namespace
 
 RemeshResult remesh(const TriangleSoup& input, const RemeshOptions& options) {
-  return run_remesh_pipeline<ReferencePhases>(input, options);
+  return run_remesh_pipeline<ReferencePhases>(input, InputSurface(input, options.rigidity), options);
+}
+
+RemeshResult remesh(const LoadedInput& input, const RemeshOptions& options) {
+  return run_remesh_pipeline<ReferencePhases>(input.soup, InputSurface(input.soup, input.validation, options.rigidity), options);
 }
 
 }  // namespace mesh567::reference

@@ -5,16 +5,14 @@
 #include <string>
 
 #include "core/feature_vertices.hpp"
-#include "core/validate.hpp"
 
 namespace mesh567 {
 namespace {
 
 //! Runs before the members are built: SurfaceStars' precondition (a triangle, finite positions) is
 //! part of what validation checks.
-const TriangleSoup& validated(const TriangleSoup& soup, double rigidity) {
+const TriangleSoup& validated(const TriangleSoup& soup, const ValidationReport& report, double rigidity) {
   if (!std::isfinite(rigidity)) throw std::invalid_argument("the feature rigidity must be finite");
-  const ValidationReport report = validate_input(soup);
   if (!report.valid) {
     throw std::invalid_argument("the input is not a closed, oriented, manifold triangle mesh: " +
                                 (report.problems.empty() ? std::string("invalid mesh") : report.problems.front()));
@@ -25,6 +23,9 @@ const TriangleSoup& validated(const TriangleSoup& soup, double rigidity) {
 }  // namespace
 
 InputSurface::InputSurface(const TriangleSoup& soup, double rigidity)
-    : stars_(validated(soup, rigidity)), features_(feature_vertices(soup, rigidity)), rigidity_(rigidity) {}
+    : InputSurface(soup, validate_input(soup), rigidity) {}
+
+InputSurface::InputSurface(const TriangleSoup& soup, const ValidationReport& validation, double rigidity)
+    : stars_(validated(soup, validation, rigidity)), features_(feature_vertices(soup, rigidity)), rigidity_(rigidity) {}
 
 }  // namespace mesh567

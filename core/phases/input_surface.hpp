@@ -7,6 +7,7 @@
 
 #include "core/numeric/surface_stars.hpp"
 #include "core/triangle_soup.hpp"
+#include "core/validate.hpp"
 
 namespace mesh567 {
 
@@ -16,6 +17,9 @@ class InputSurface {
   //! problem unless validate_input() accepts it (core/validate.hpp: what the pipeline accepts), or when
   //! `rigidity` is not finite. O(V log V + F log F + Σ valence²).
   InputSurface(const TriangleSoup& soup, double rigidity);
+  //! The same for a soup whose validate_input() report the caller has already (load_input does): no
+  //! second validation. `validation` must be that report; throws std::invalid_argument unless it is valid.
+  InputSurface(const TriangleSoup& soup, const ValidationReport& validation, double rigidity);
 
   const numeric::SurfaceStars& stars() const { return stars_; }
   const std::vector<Vec3>& positions() const { return stars_.positions(); }

@@ -425,7 +425,10 @@ TEST(Enhance, GuardRefusesTheSecondVertexProjectedOntoACorner) {
     EXPECT_EQ(at_apex, 1U) << "labelling " << first;
 
     Mesh longer = to_openmesh(shape);
-    const EnhanceResult longer_result = enhance(longer, InputSurface(input, -1.5), {.speed = 0.1, .iterations = 10});
+    EnhanceOptions ten_iterations;
+    ten_iterations.speed = 0.1;
+    ten_iterations.iterations = 10;
+    const EnhanceResult longer_result = enhance(longer, InputSurface(input, -1.5), ten_iterations);
     const TriangleSoup longer_after = to_soup(longer);
     EXPECT_GT(longer_result.rejected_moves, 0U);
     EXPECT_TRUE(validate(longer_after).valid);
@@ -475,7 +478,10 @@ TEST(Enhance, RepairsFacesFoldedIntoTheSurface) {
   ASSERT_GT(facing_in(folded), 0U);
 
   Mesh mesh = to_openmesh(folded);
-  const EnhanceResult result = enhance(mesh, InputSurface(input, -1.5), {.speed = 1.0, .iterations = 5});
+  EnhanceOptions fast;
+  fast.speed = 1.0;
+  fast.iterations = 5;
+  const EnhanceResult result = enhance(mesh, InputSurface(input, -1.5), fast);
   const TriangleSoup after = to_soup(mesh);
   EXPECT_EQ(result.fixed_vertices, 0U);
   EXPECT_TRUE(validate(after).valid);
