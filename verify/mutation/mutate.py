@@ -7,8 +7,8 @@ ctest suite; a mutant is killed when the build's tests fail (or time out), survi
 and is not counted when it does not compile. Writes a JSON record of every mutant and prints the
 survivors by file and line.
 
-    python3 verify/mutation/mutate.py --mutants 60 --seed 567 [--work ../mesh567-mutation]
-        [--report verify/mutation/last_run.json] [--timeout 600]
+    python3 verify/mutation/mutate.py --mutants 60 --seed 567 [--commit REV] [--work ../mesh567-mutation]
+        [--report verify/mutation/last_run.json] [--timeout 300] [--resume]
 
 Operators: comparison (< <= > >= == !=, each to a neighbour), arithmetic (+ - * /), boolean (&& ||,
 dropping a !), off by one (an integer literal n to n + 1 or n - 1), which includes the valence
@@ -92,12 +92,12 @@ def sites(path):
     return found
 
 
-def all_sites():
+def all_sites(tree):
     result = []
     for folder in SOURCE_DIRS:
-        for path in sorted((ROOT / folder).rglob("*")):
-            if path.suffix in (".cpp", ".hpp") and "build" not in path.parts:
-                rel = path.relative_to(ROOT)
+        for path in sorted((tree / folder).rglob("*")):
+            if path.suffix in (".cpp", ".hpp") and "build" not in path.relative_to(tree).parts:
+                rel = path.relative_to(tree)
                 result.extend((str(rel),) + site for site in sites(path))
     return result
 
@@ -118,14 +118,12 @@ def words_of(file_name):
     return [f"[{w[0]}{w[0].upper()}]{w[1:]}" for w in stem.split("_") if len(w) > 3]
 
 
-def prepare(work, build):
+def prepare(work, build, commit, check_baseline):
     if not (work / ".git").exists():
-        subprocess.run(["git", "worktree", "add", "--detach", "-f", str(work), "HEAD"], cwd=ROOT, check=True)
+        subprocess.run(["git", "worktree", "add", "--detach", "-f", str(work), commit], cwd=ROOT, check=True)
     else:
-        subprocess.run(["git", "checkout", "-q", "--detach", subprocess.run(
-            ["git", "rev-parse", "HEAD"], cwd=ROOT, text=True, capture_output=True).stdout.strip()],
-            cwd=work, check=True)
         subprocess.run(["git", "checkout", "-q", "--", "."], cwd=work, check=True)
+        subprocess.run(["git", "checkout", "-q", "--detach", commit], cwd=work, check=True)
     meshes = ROOT / ".cache" / "cgal-meshes"
     configure = ["cmake", "-S", str(work), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release",
                  "-DCMAKE_CXX_COMPILER=g++", "-DMESH567_BUILD_TESTS=ON", "-DMESH567_BUILD_BENCH=OFF",
@@ -137,6 +135,8 @@ def prepare(work, build):
     code, out = run(["cmake", "--build", str(build), f"-j{os.cpu_count()}"], cwd=work)
     if code != 0:
         sys.exit("the unmutated tree does not build:\n" + out[-3000:])
+    if not check_baseline:
+        return
     code, out = run(["ctest", "--test-dir", str(build), f"-j{os.cpu_count()}"], cwd=work)
     if code != 0:
         sys.exit("the unmutated suite fails; mutation testing needs a green baseline:\n" + out[-3000:])
@@ -175,22 +175,34 @@ def main():
     parser.add_argument("--seed", type=int, default=567)
     parser.add_argument("--work", type=Path, default=ROOT.parent / "mesh567-mutation")
     parser.add_argument("--report", type=Path, default=ROOT / "verify" / "mutation" / "last_run.json")
-    parser.add_argument("--timeout", type=int, default=900, help="seconds per mutant's build or suite")
+    parser.add_argument("--timeout", type=int, default=300, help="seconds per mutant's build or suite run")
+    parser.add_argument("--commit", default="HEAD", help="the commit whose sources are mutated")
+    parser.add_argument("--resume", action="store_true",
+                        help="keep the mutants of an earlier run of the same seed and commit in --report")
     args = parser.parse_args()
 
-    candidates = all_sites()
-    rng = random.Random(args.seed)
-    rng.shuffle(candidates)
+    commit = subprocess.run(["git", "rev-parse", args.commit], cwd=ROOT, text=True, capture_output=True,
+                            check=True).stdout.strip()
+    earlier = json.loads(args.report.read_text()) if args.resume and args.report.exists() else {}
+    resuming = earlier.get("commit") == commit and earlier.get("seed") == args.seed
     work = args.work.resolve()
     build = work / "build" / "mutation"
-    prepare(work, build)
-    commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=work, text=True, capture_output=True).stdout.strip()
+    prepare(work, build, commit, check_baseline=not resuming)
+    candidates = all_sites(work)
+    rng = random.Random(args.seed)
+    rng.shuffle(candidates)
 
     record = {"commit": commit, "seed": args.seed, "sites": len(candidates), "mutants": []}
-    tested = 0
+    done = set()
+    if resuming:
+        record["mutants"] = earlier["mutants"]
+        done = {(m["file"], m["line"], m["from"], m["to"]) for m in record["mutants"]}
+    tested = len(record["mutants"])
     for file_name, line, column, original, replacement, kind in candidates:
         if tested >= args.mutants:
             break
+        if (file_name, line, original, replacement) in done:
+            continue
         path = work / file_name
         text = path.read_text()
         lines = text.split("\n")
