@@ -130,8 +130,8 @@ void run_remesh(RemeshArguments args) {
   // The pipeline analyses the input (features, surface stars) before its first stage starts.
   display.begin(std::string("analysing the input, then ") + stage_name(Stage::low_valence));
   // Both implementations produce the same mesh (the differential tests prove it); optimized is faster.
-  const RemeshResult result = args.implementation == "reference" ? reference::remesh(input.soup, options)
-                                                                 : optimized::remesh(input.soup, options);
+  const RemeshResult result = args.implementation == "reference" ? reference::remesh(input, options)
+                                                                 : optimized::remesh(input, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   display.begin("measuring");
