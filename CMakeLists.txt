@@ -43,12 +43,20 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/optimized/CMakeLists.txt)
   add_subdirectory(optimized)
 endif()
 add_subdirectory(app)
+add_subdirectory(mesh567)
 
 if(MESH567_BUILD_TESTS)
   find_package(GTest REQUIRED)
   find_package(rapidcheck REQUIRED)
   enable_testing()
   add_subdirectory(verify)
+endif()
+
+# After the tests: the bindings register their pytest run with ctest. A sanitized module could not be
+# loaded into an uninstrumented interpreter, so sanitized builds leave it out.
+option(MESH567_BUILD_PYTHON "Build the Python bindings (pybind11)" ON)
+if(MESH567_BUILD_PYTHON AND NOT MESH567_SANITIZE)
+  add_subdirectory(python)
 endif()
 
 add_subdirectory(fuzz)
