@@ -4,14 +4,17 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
-#include <map>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
 #include "app/input_options.hpp"
+#include "app/named_choice.hpp"
+#include "app/progress_display.hpp"
 #include "app/whole_number.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/write_mesh.hpp"
@@ -59,6 +62,32 @@ void require_writable_folder(const std::filesystem::path& output) {
   if (error) throw OutputError("cannot write " + output.string() + ": " + folder.string() + ": " + error.message());
 }
 
+//! The path and, when it is large enough to take a while, its size: "bunny.off (45.2 MB)".
+std::string described(const std::string& path) {
+  std::error_code error;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, error);
+  if (error || bytes < 1'000'000) return path;
+  char size[32];
+  std::snprintf(size, sizeof size, " (%.1f MB)", static_cast<double>(bytes) / 1e6);
+  return path + size;
+}
+
+//! The stage that runs after `finished`, if the options run one.
+std::optional<Stage> next_stage(const std::string& finished, const RemeshOptions& options) {
+  constexpr Stage order[] = {Stage::low_valence, Stage::subdivide, Stage::high_valence, Stage::decimate,
+                             Stage::enhance};
+  bool after = false;
+  for (const Stage stage : order) {
+    if (after) {
+      if ((stage == Stage::decimate && !options.decimate) || (stage == Stage::enhance && !options.enhance)) continue;
+      return stage;
+    }
+    after = finished == stage_name(stage);
+    if (after && options.stop_after == stage) return std::nullopt;
+  }
+  return std::nullopt;
+}
+
 void run_remesh(RemeshArguments args) {
   if (same_file(args.input, args.output) && !args.force) {
     throw CLI::ValidationError("-o", "the output " + args.output + " is the input; pass --force to overwrite it");
@@ -70,7 +99,10 @@ void run_remesh(RemeshArguments args) {
   if (!args.stats_json.empty()) require_writable_folder(args.stats_json);
   const auto start = std::chrono::steady_clock::now();
 
+  ProgressDisplay display(!args.quiet && ProgressDisplay::stderr_is_terminal());
+  display.begin("reading " + described(args.input));
   const LoadedInput input = load_command_input(args.input, args.input_options, true);
+  display.idle();
 
   RemeshOptions options = args.options;
   options.target_faces = args.target_faces;
@@ -78,16 +110,31 @@ void run_remesh(RemeshArguments args) {
   options.enhance = !args.no_enhance;
   options.stop_after = args.stop_after;
   if (!args.quiet) {
-    options.on_stage = [](const StageReport& stage) {
-      std::fprintf(stderr, "%-10s %9.3f s  %10zu vertices  %10zu faces\n", stage.name.c_str(), stage.seconds,
-                   stage.vertices, stage.faces);
+    options.on_stage = [&display, &options](const StageReport& stage) {
+      char line[128];
+      std::snprintf(line, sizeof line, "%-10s %9.3f s  %10zu vertices  %10zu faces\n", stage.name.c_str(),
+                    stage.seconds, stage.vertices, stage.faces);
+      display.print(line);
+      const std::optional<Stage> next = next_stage(stage.name, options);
+      // Enhancement reports at the end of each iteration; until the first, the line says which one runs.
+      if (next == Stage::enhance) {
+        display.begin("enhance    iteration 1 of " + std::to_string(options.iterations));
+      } else if (next) {
+        display.begin(stage_name(*next));
+      } else {
+        display.idle();
+      }
     };
+    options.on_progress = [&display](const ProgressUpdate& update) { display.update(update); };
   }
+  // The pipeline analyses the input (features, surface stars) before its first stage starts.
+  display.begin(std::string("analysing the input, then ") + stage_name(Stage::low_valence));
   // Both implementations produce the same mesh (the differential tests prove it); optimized is faster.
-  const RemeshResult result = args.implementation == "reference" ? reference::remesh(input.soup, options)
-                                                                 : optimized::remesh(input.soup, options);
+  const RemeshResult result = args.implementation == "reference" ? reference::remesh(input, options)
+                                                                 : optimized::remesh(input, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+  display.begin("measuring");
   const MeshStats input_stats = compute_stats(input.soup);
   const MeshStats output_stats = compute_stats(result.mesh);
   if (!args.stats_json.empty()) {
@@ -110,12 +157,14 @@ void run_remesh(RemeshArguments args) {
     // The statistics go first and the mesh last: a failure on either leaves no new output behind.
     write_file_atomically(args.stats_json, json.dump(2) + "\n");
   }
+  display.begin("writing " + args.output);
   try {
     write_mesh(args.output, result.mesh);
   } catch (...) {
     if (!args.stats_json.empty()) std::filesystem::remove(args.stats_json);
     throw;
   }
+  display.idle();
   if (!args.quiet) {
     std::cout << to_text(output_stats) << "stop reason: " << result.stop_reason << "\n";
   }
@@ -135,12 +184,15 @@ void add_remesh_command(CLI::App& app) {
       ->transform(whole_number("faces", "", 1, std::numeric_limits<std::uint64_t>::max()));
   command->add_flag("--no-decimate", args->no_decimate, "Skip decimation (faster, 9x the faces)");
   command->add_flag("--no-enhance", args->no_enhance, "Skip geometry enhancement");
-  const std::map<std::string, Stage> stages{{"low", Stage::low_valence},
-                                            {"subdivide", Stage::subdivide},
-                                            {"high", Stage::high_valence},
-                                            {"decimate", Stage::decimate}};
-  command->add_option("--stop-after", args->stop_after, "Stop after this stage")
-      ->transform(CLI::CheckedTransformer(stages, CLI::ignore_case));
+  const std::vector<std::pair<std::string, Stage>> stages{{"low", Stage::low_valence},
+                                                          {"subdivide", Stage::subdivide},
+                                                          {"high", Stage::high_valence},
+                                                          {"decimate", Stage::decimate}};
+  command
+      ->add_option("--stop-after", args->stop_after,
+                   "Stop after this stage: low (low-valence removal), subdivide, high (high-valence removal), decimate")
+      ->transform(named_choice(stages))
+      ->type_name(choice_names(stages));
   command->add_option("--alpha", args->options.alpha, "High-valence relaxation weight α")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
