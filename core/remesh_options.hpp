@@ -30,7 +30,7 @@ struct RemeshOptions {
   std::optional<Stage> stop_after;
   //! High-valence removal: weight of a new vertex's own position in its relaxation.
   double alpha = 50.0;
-  //! Decimation: minimum dot product of unit face normals around a flipped edge.
+  //! Decimation and enhancement: minimum dot product of unit face normals around a flipped edge.
   double flip_flatness = 0.9;
   //! Decimation: two feature vertices may merge along a crease when the merged quadric at one of them is
   //! at most this times their squared distance (ALGORITHM.md 4.3 rule 3); 0 keeps every feature vertex.
@@ -38,7 +38,7 @@ struct RemeshOptions {
   //! Enhancement: an input vertex is a feature when two of its faces' normals have a dot product below this.
   double rigidity = 0.15;
   //! Enhancement: Laplacian step as a fraction of the way to the neighbours' centroid.
-  double smooth_speed = 0.1;
+  double smooth_speed = 0.3;
   //! Enhancement: number of relax-and-project iterations.
   int iterations = 10;
   //! Threads for the steps of optimized::remesh that run in parallel (building the 1-to-9 subdivision,
