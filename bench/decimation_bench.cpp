@@ -4,7 +4,9 @@
 // 5-6-7). Inputs: irregular spheres from ~10K to ~4.7M converted faces for the Complexity() fit and the
 // goal's ~9.8M -> 1M; tori of genus 1-5 (~1M converted faces each, and a size sweep at genus 3); CGAL's
 // bunny00 and armadillo, and bunny00 after two midpoint subdivisions (~10.9M -> 1.2M). OpenMesh takes
-// minutes at ~10M faces, so it is left out of the 1M sphere and the subdivided bunny.
+// minutes at ~10M faces, so it is left out of the 1M sphere and the subdivided bunny. OpenMesh also
+// decimates the unconverted 1M-face genus-3 torus to a ninth of its faces, the peer of the command line's
+// torus row (bench/run_all.py).
 #include <benchmark/benchmark.h>
 #include <meshoptimizer.h>
 
@@ -54,6 +56,17 @@ const Input& torus(const benchmark::State& state) {
   const auto faces = static_cast<std::size_t>(state.range(1));
   return converted("torus " + std::to_string(genus) + " " + std::to_string(faces),
                    [&] { return irregular_torus(genus, faces); });
+}
+
+// The genus-3 torus of ~1M faces as a user hands it to a decimator (not converted), with a ninth of its
+// faces as the target: what the command line's 1M-torus row is compared with.
+const Input& raw_torus_1m() {
+  static const Input input = [] {
+    TriangleSoup soup = irregular_torus(3, 1000000);
+    const std::size_t target = soup.triangles.size() / 9;
+    return Input{std::move(soup), target};
+  }();
+  return input;
 }
 
 // A CGAL mesh after `levels` midpoint subdivisions.
@@ -156,6 +169,8 @@ void BM_DecimateReference_Torus(benchmark::State& state) { decimate_reference(st
 void BM_DecimateOpenMeshQuadric_Torus(benchmark::State& state) { decimate_openmesh_quadric(state, torus(state)); }
 void BM_MeshoptSimplify_Torus(benchmark::State& state) { simplify_meshopt(state, torus(state)); }
 
+void BM_DecimateOpenMeshQuadric_RawTorus(benchmark::State& state) { decimate_openmesh_quadric(state, raw_torus_1m()); }
+
 void BM_DecimateOptimized_Cgal(benchmark::State& state, const char* name, int levels) {
   decimate_optimized(state, real(name, levels));
 }
@@ -188,6 +203,9 @@ BENCHMARK(BM_DecimateOptimized_Torus)->Apply(tori_and_300k)->Unit(benchmark::kMi
 BENCHMARK(BM_DecimateReference_Torus)->ArgNames({"genus", "faces"})->Args({3, 10000})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_DecimateOpenMeshQuadric_Torus)->Apply(tori)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_MeshoptSimplify_Torus)->Apply(tori_and_300k)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// OpenMesh on the unconverted 1M-face genus-3 torus down to a ninth (~30 s), the command line's peer.
+BENCHMARK(BM_DecimateOpenMeshQuadric_RawTorus)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // CGAL's meshes; the subdivided bunny without OpenMesh (~4 min).
 BENCHMARK_CAPTURE(BM_DecimateOptimized_Cgal, bunny00, "bunny00", 0)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -28,6 +28,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RESULTS = os.path.join(ROOT, "bench", "results")
 README = os.path.join(ROOT, "bench", "README.md")
 BEGIN, END = "<!-- bench:begin -->", "<!-- bench:end -->"
+HORSE = os.path.join(os.path.dirname(ROOT), "shared", "meshes", "thesis", "horse.off")
 
 # Google Benchmark filters (a leading "-" excludes). --quick drops the sphere arguments 524288 and 1000000,
 # the torus sizes 300000 and 1000000 and the subdivided bunny: every case of ~3M converted faces or more.
@@ -116,7 +117,16 @@ def decimation_case(run):
         return decimator, "torus", f"torus genus {genus}, {fmt(int(faces))}"
     if kind == "Cgal":
         return decimator, "cgal", rest
+    if kind == "RawTorus":
+        return decimator, "raw", "torus genus 3, 1M, unconverted (the command line's peer)"
     return decimator, "sphere", f"sphere {fmt(int(rest))}"
+
+
+def ratio(cells, numerator, denominator):
+    """cells[numerator] / cells[denominator] to two places, or — when either is missing."""
+    if not cells.get(numerator) or not cells.get(denominator):
+        return "—"
+    return f"{cells[numerator] / cells[denominator]:.2f}"
 
 
 def decimation_table(data):
@@ -130,11 +140,14 @@ def decimation_table(data):
         if decimator == "DecimateOptimized":
             cells[label]["faces"] = f"{fmt(run['input_faces'])} → {fmt(run['output_faces'])}"
         cells[label][decimator] = f"{seconds(run):.2f} s ({fmt(run.get('removed_faces_per_s', 0))}/s)"
-    lines = ["| input | faces: converted → target | " + " | ".join(title for _, title in DECIMATORS) + " |",
-             "|---" * (2 + len(DECIMATORS)) + "|"]
+        cells[label][decimator + "_rate"] = run.get("removed_faces_per_s", 0)
+    lines = ["| input | faces: converted → target | " + " | ".join(title for _, title in DECIMATORS) +
+             " | ours ÷ meshopt rate | ours ÷ OpenMesh rate |", "|---" * (4 + len(DECIMATORS)) + "|"]
     for label in rows:
         lines.append(f"| {label} | {cells[label]['faces']} | " +
-                     " | ".join(cells[label].get(d, "—") for d, _ in DECIMATORS) + " |")
+                     " | ".join(cells[label].get(d, "—") for d, _ in DECIMATORS) + " | " +
+                     " | ".join(ratio(cells[label], "DecimateOptimized_rate", peer + "_rate")
+                                for peer in ("MeshoptSimplify", "DecimateOpenMeshQuadric")) + " |")
     for fit in (b for b in data["benchmarks"] if b.get("aggregate_name") == "BigO"):
         lines += ["", f"`{fit['name']}`: {fit.get('big_o')}, coefficient "
                       f"{fit.get('real_coefficient', fit.get('cpu_coefficient', 0)):.3g}"]
@@ -205,12 +218,16 @@ def plot(data, path):
         f.write("\n".join(parts) + "\n")
 
 
-def whole_pipeline(build, name, write_args, threads):
-    """Wall seconds, peak RSS and per-stage seconds of `mesh567 remesh` on a bench input, read and write
-    included (the stages are what remesh prints on stderr)."""
+def whole_pipeline(build, name, source_args, threads):
+    """Wall seconds, peak RSS and per-stage seconds of `mesh567 remesh` on a bench input (source_args:
+    write_input's arguments, or one existing mesh file), read and write included (the stages are what
+    remesh prints on stderr)."""
     with tempfile.TemporaryDirectory() as work:
-        source = os.path.join(work, "input.ply")
-        subprocess.run([os.path.join(build, "bench", "write_input")] + write_args + [source], check=True)
+        if len(source_args) == 1:
+            source = source_args[0]
+        else:
+            source = os.path.join(work, "input.ply")
+            subprocess.run([os.path.join(build, "bench", "write_input")] + source_args + [source], check=True)
         rows = []
         for n in threads:
             command = ["/usr/bin/time", "-v", os.path.join(build, "app", "mesh567"), "remesh", source, "-o",
@@ -220,18 +237,82 @@ def whole_pipeline(build, name, write_args, threads):
             wall = re.search(r"Elapsed \(wall clock\) time.*: (?:(\d+):)?(\d+):([\d.]+)", done.stderr)
             rss = re.search(r"Maximum resident set size \(kbytes\): (\d+)", done.stderr)
             stages = dict(re.findall(r"^(\w+)\s+([\d.]+) s\s", done.stderr, re.MULTILINE))
+            faces = re.findall(r"^\w+\s+[\d.]+ s\s+\d+ vertices\s+(\d+) faces", done.stderr, re.MULTILINE)
             h, m, s = wall.groups()
-            rows.append((name, n, int(h or 0) * 3600 + int(m) * 60 + float(s), int(rss.group(1)) / 1024, stages))
+            rows.append((name, n, int(h or 0) * 3600 + int(m) * 60 + float(s), int(rss.group(1)) / 1024, stages,
+                         int(faces[-1]) if faces else 0))
         return rows
 
 
 def whole_pipeline_table(rows):
-    lines = ["| input | threads | wall seconds | peak RSS MB | " + " | ".join(STAGES) + " |",
-             "|---" * (4 + len(STAGES)) + "|"]
-    for name, n, wall, rss, stages in rows:
-        lines.append(f"| {name} | {n} | {wall:.2f} | {rss:.0f} | " +
+    lines = ["| input | threads | wall seconds | peak RSS MB | output faces | " + " | ".join(STAGES) + " |",
+             "|---" * (5 + len(STAGES)) + "|"]
+    for name, n, wall, rss, stages, faces in rows:
+        lines.append(f"| {name} | {n} | {wall:.2f} | {rss:.0f} | {fmt(faces)} | " +
                      " | ".join(f"{float(stages[s]):.2f}" if s in stages else "" for s in STAGES) + " |")
     return lines
+
+
+def find_run(data, pattern):
+    """The first iteration run of `data` whose short name matches `pattern`, or None."""
+    return next((r for r in iterations(data) if re.search(pattern, short(r["name"]))), None)
+
+
+def goals_table(conversion, decimation, cli):
+    """Issue #12's goals, each measured in this run: the value, the goal, and met or the gap."""
+    def cli_row(name, threads):
+        return next((r for r in cli if r[0] == name and r[1] == threads), None)
+
+    def verdict(value, goal, smaller_is_better=True):
+        if value is None:
+            return "not measured"
+        met = value <= goal if smaller_is_better else value >= goal
+        return "met" if met else f"gap {value / goal:.2f}×" if smaller_is_better else f"gap {goal / value:.2f}×"
+
+    rows = ["| goal | measured | target | verdict |", "|---|---|---|---|"]
+    for threads, goal in ((2, 10.0), (1, 15.0)):
+        row = cli_row("sphere 1M", threads)
+        rows.append(f"| whole CLI, 1M sphere, {threads} thread{'s' if threads > 1 else ''} | "
+                    f"{f'{row[2]:.1f} s' if row else '—'} | ≤ {goal:.0f} s | {verdict(row and row[2], goal)} |")
+    rss = max((r[3] for r in cli if r[0] == "sphere 1M"), default=None)
+    rows.append(f"| whole CLI, 1M sphere, peak RSS | {f'{rss:.0f} MB' if rss else '—'} | ≤ 1536 MB | "
+                f"{verdict(rss, 1536.0)} |")
+    torus = cli_row("torus genus 3, 1M", 2)
+    openmesh = find_run(decimation, r"^BM_DecimateOpenMeshQuadric_RawTorus")
+    if torus and openmesh:
+        share = torus[2] / seconds(openmesh)
+        rows.append(f"| whole CLI, 1M torus (2 threads) ÷ OpenMesh DecimaterT on it to a ninth | "
+                    f"{torus[2]:.1f} s ÷ {seconds(openmesh):.1f} s = {share:.2f} | ≤ 0.55 | {verdict(share, 0.55)} |")
+    rss = max((r[3] for r in cli if r[0] == "torus genus 3, 1M"), default=None)
+    rows.append(f"| whole CLI, 1M torus, peak RSS | {f'{rss:.0f} MB' if rss else '—'} | ≤ 1229 MB | "
+                f"{verdict(rss, 1229.0)} |")
+    for label, ours, peer in (("sphere 9.8M → 1M", r"^BM_DecimateOptimized/1000000$", r"^BM_MeshoptSimplify/1000000$"),
+                              ("torus 3.0M → 300K", r"^BM_DecimateOptimized_Torus/genus:3/faces:300000$",
+                               r"^BM_MeshoptSimplify_Torus/genus:3/faces:300000$")):
+        a, b = find_run(decimation, ours), find_run(decimation, peer)
+        if a and b:
+            share = a["removed_faces_per_s"] / b["removed_faces_per_s"]
+            rows.append(f"| decimation rate ÷ meshopt_simplify's, {label} | {fmt(a['removed_faces_per_s'])}/s ÷ "
+                        f"{fmt(b['removed_faces_per_s'])}/s = {share:.2f} | ≥ 1.0 | {verdict(share, 1.0, False)} |")
+    spheres = [r for r in iterations(decimation) if re.match(r"^BM_DecimateOptimized/\d+$", short(r["name"]))]
+    if spheres:
+        rates = [(removed(r), r["removed_faces_per_s"]) for r in spheres]
+        spread = max(r for _, r in rates) / min(r for _, r in rates)
+        rows.append(f"| decimation rate, {fmt(min(n for n, _ in rates))} to {fmt(max(n for n, _ in rates))} removed "
+                    f"faces (spheres) | {fmt(max(r for _, r in rates))}/s … {fmt(min(r for _, r in rates))}/s = "
+                    f"{spread:.2f}× | ≤ 1.5× | {verdict(spread, 1.5)} |")
+    run = find_run(conversion, r"^BM_ConvertOptimized_Sphere/faces:1000000/threads:2")
+    if run:
+        rows.append(f"| conversion, 1M sphere, cold, 2 threads | {fmt(run['output_faces_per_s'])} output faces/s | "
+                    f"≥ 50M/s | {verdict(run['output_faces_per_s'], 50e6, False)} |")
+    for name, _, wall, _, stages, faces in (r for r in cli if r[1] == 2 and "enhance" in r[4] and r[5]):
+        per_million = float(stages["enhance"]) / (faces / 1e6)
+        rows.append(f"| enhancement (helper 11's), {name}, 2 threads | {per_million:.2f} s per million output faces | "
+                    f"≤ 1 s | {verdict(per_million, 1.0)} |")
+    horse = cli_row("horse (40K)", 2)
+    rows.append(f"| horse, whole CLI, 2 threads | {f'{horse[2]:.2f} s' if horse else '—'} | ≤ 0.5 s | "
+                f"{verdict(horse and horse[2], 0.5)} |")
+    return rows
 
 
 def write_readme(block):
@@ -272,11 +353,19 @@ def main():
     block += decimation_table(decimation)
     block += ["", "![decimation time per removed face](results/decimation.svg)", "",
               "**Pipeline in process** (`remesh`, default options, one process per row):", ""] + pipeline_table(pipeline)
+    rows = []
     if not args.quick:
         rows = whole_pipeline(args.build, "sphere 1M", ["sphere", "1000000"], [1, 2])
+        rows += whole_pipeline(args.build, "torus genus 3, 1M", ["torus", "3", "1000000"], [1, 2])
         rows += whole_pipeline(args.build, "bunny00 subdivided twice", ["subdivided", "bunny00", "2"], [1, 2])
+        rows += whole_pipeline(args.build, "horse (40K)", [HORSE], [1, 2])
+        rows += whole_pipeline(args.build, "armadillo subdivided twice (832K)", ["subdivided", "armadillo", "2"], [2])
+        rows += whole_pipeline(args.build, "sphere 4M", ["sphere", "4000000"], [2])
         block += ["", "**Whole command line** (`mesh567 remesh`, read and write included, `/usr/bin/time -v`; "
-                  "stage seconds as `remesh` prints them):", ""] + whole_pipeline_table(rows)
+                  "stage seconds as `remesh` prints them; the 4M sphere and the subdivided armadillo on 2 threads "
+                  "only, to keep the run near 30 minutes):", ""] + whole_pipeline_table(rows)
+    block = ["**Goals of issue #12**, each measured in this run:", ""] + goals_table(conversion, decimation, rows) + \
+        [""] + block
     write_readme(block)
     log("wrote " + README)
 
