@@ -11,6 +11,7 @@
 
 #include "core/numeric/face_geometry.hpp"
 #include "core/numeric/quadric.hpp"
+#include "core/numeric/quadric_floor.hpp"
 #include "core/numeric/surface_stars.hpp"
 #include "optimized/check.hpp"
 #include "optimized/edge_queue.hpp"
@@ -40,6 +41,15 @@ struct Evaluation {
   Placement projected{};  // placement() before rule 5's fallback: what the queue keeps for the edge
 };
 
+// What the queue keeps for an edge. A *settled* edge's key is its exact key (cost, a, b); an *unsettled*
+// one was touched by an operation and not evaluated since: its key (floor, a, b) is a lower bound of the
+// exact key (§4.4; core/numeric/quadric_floor.hpp), and it is evaluated only when it reaches the top.
+struct Queued {
+  Placement projected{};
+  bool settled = false;
+  bool has_projection = false;  // projected is exact for the current endpoints (see Reuse)
+};
+
 // Whether evaluate may take an edge's projected placement from the queue. The queue's copy stays exact
 // while the edge is queued: only a collapse changes a position, quadric or correspondence, and it first
 // dequeues every edge of both endpoints; a flip keeps them all but gives its edge index new endpoints,
@@ -54,23 +64,29 @@ class Decimator {
     quadrics_.resize(slots);
     correspondence_.assign(slots, 0);
     valence_.assign(slots, 0);
+    slack_.assign(slots, 0.0);
     region_mark_.assign(slots, 0);
+    double reach = 0.0;
+    for (const Vec3& p : surface.positions()) reach = std::max({reach, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
     for (Index v = 0; v < slots; ++v) {
       if (!mesh_.vertex_live(v)) continue;
       valence_[v] = static_cast<std::uint8_t>(mesh_.valence(v));
       quadrics_[v] = initial_quadric(v);
       correspondence_[v] = surface_.nearest_star_vertex(position(v));
+      const Vec3& p = position(v);
+      reach = std::max({reach, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
     }
-    std::vector<std::pair<Index, EdgeKey>> allowed;
-    std::vector<Placement> projected;
+    // Every placement is a vertex position or a point landed on a triangle of S: inside the box of both
+    // up to the closest-point formula's rounding, which the factor covers many times over.
+    coordinate_bound_ = reach * 1.001;
+    std::vector<std::pair<Index, EdgeKey>> candidates;
     for (Index e = 0; e < mesh_.edge_slots(); ++e) {
       if (!mesh_.edge_live(e)) continue;
-      const Evaluation evaluation = evaluate(e, Reuse::kNo);
-      if (!evaluation.allowed) continue;
-      allowed.emplace_back(e, key(e, evaluation));
-      projected.push_back(evaluation.projected);
+      const Index h = ascending(e);
+      if (valences_allow(h)) candidates.emplace_back(e, unsettled_key(mesh_.tail(h), mesh_.tip(h)));
     }
-    queue_.assign(std::move(allowed), std::move(projected));
+    std::vector<Queued> unsettled(candidates.size());
+    queue_.assign(std::move(candidates), std::move(unsettled));
   }
 
   DecimateResult run() {
@@ -82,8 +98,8 @@ class Decimator {
         result.stop_reason = kTargetReached;
         break;
       }
-      if (!queue_.empty()) {
-        collapse_cheapest();
+      if (std::optional<Evaluation> cheapest = settle_top()) {
+        collapse_cheapest(*cheapest);
         faces -= 2;
         ++result.collapses;
         if (options_.on_progress && result.collapses % kProgressInterval == 0) {
@@ -109,7 +125,8 @@ class Decimator {
   const Vec3& position(Index v) const { return mesh_.position(v); }
 
   // §4.2: the face quadrics of v's faces summed in ascending order of their sorted corner triples.
-  Quadric initial_quadric(Index v) const {
+  // Also sets v's slack (quadric_floor.hpp).
+  Quadric initial_quadric(Index v) {
     std::array<std::pair<std::array<Index, 3>, Quadric>, 8> faces{};
     std::size_t count = 0;
     const Index start = mesh_.out(v);
@@ -124,7 +141,12 @@ class Decimator {
     std::sort(faces.begin(), faces.begin() + static_cast<std::ptrdiff_t>(count),
               [](const auto& l, const auto& r) { return l.first < r.first; });
     Quadric sum;
-    for (std::size_t i = 0; i < count; ++i) sum = sum + faces[i].second;
+    double face_entries = 0.0;
+    for (std::size_t i = 0; i < count; ++i) {
+      sum = sum + faces[i].second;
+      face_entries += numeric::max_abs_entry(faces[i].second);
+    }
+    slack_[v] = numeric::summed_slack(face_entries);
     return sum;
   }
 
@@ -234,9 +256,23 @@ class Decimator {
   }
 
   const Placement* queued_placement(Index e, Index a, Index b) const {
-    if (!queue_.contains(e)) return nullptr;
+    if (!queue_.contains(e) || !queue_.value(e).has_projection) return nullptr;
     const EdgeKey& queued = queue_.key(e);
-    return queued.a == a && queued.b == b ? &queue_.value(e) : nullptr;
+    return queued.a == a && queued.b == b ? &queue_.value(e).projected : nullptr;
+  }
+
+  // §4.3 rules 1-2 for the edge of h = a -> b, a < b.
+  bool valences_allow(Index h) const {
+    const int merged = valence_[mesh_.tail(h)] + valence_[mesh_.tip(h)] - 4;
+    if (merged < 5 || merged > 7) return false;
+    return valence_[mesh_.opposite(h)] >= 6 && valence_[mesh_.opposite(HalfEdgeMesh::twin(h))] >= 6;
+  }
+
+  // A lower bound of the key evaluate() would give edge (a, b), a < b, if allowed: its cost is
+  // Q(p) + w|P(b) - P(a)|², rounded, and Q(p) >= -floor at any placement p.
+  EdgeKey unsettled_key(Index a, Index b) const {
+    const double length_term = options_.length_weight * squared_norm(position(b) - position(a));
+    return {length_term - numeric::floor_of_sum(slack_[a], slack_[b], coordinate_bound_), a, b};
   }
 
   Evaluation evaluate(Index e, Reuse reuse = Reuse::kQueued) {
@@ -244,9 +280,7 @@ class Decimator {
     const Index h = ascending(e);
     const Index a = mesh_.tail(h);
     const Index b = mesh_.tip(h);
-    const int merged = valence_[a] + valence_[b] - 4;
-    if (merged < 5 || merged > 7) return result;
-    if (valence_[mesh_.opposite(h)] < 6 || valence_[mesh_.opposite(HalfEdgeMesh::twin(h))] < 6) return result;
+    if (!valences_allow(h)) return result;
     const Ring ring_a = ring_of(a);
     const Ring ring_b = ring_of(b);
     if (common_neighbours(ring_a, ring_b) != 2) return result;
@@ -274,10 +308,50 @@ class Decimator {
 
   void store(Index e, const Evaluation& evaluation) {
     if (evaluation.allowed) {
-      queue_.set(e, key(e, evaluation), evaluation.projected);
+      queue_.set(e, key(e, evaluation), Queued{evaluation.projected, true, true});
     } else {
       queue_.erase(e);
     }
+  }
+
+  // After an operation that may have changed e's admissibility or cost: out of the queue if its
+  // valences forbid it, else queued unsettled, keeping a projected placement that is still exact.
+  void unsettle(Index e) {
+    const Index h = ascending(e);
+    if (!valences_allow(h)) {
+      queue_.erase(e);
+      return;
+    }
+    const Index a = mesh_.tail(h);
+    const Index b = mesh_.tip(h);
+    Queued queued;
+    if (const Placement* kept = queued_placement(e, a, b)) {
+      queued.projected = *kept;
+      queued.has_projection = true;
+    }
+    queue_.set(e, unsettled_key(a, b), queued);
+  }
+
+  // Evaluates unsettled edges from the top until a settled one is on top: that is the allowed edge of
+  // smallest exact key, since every other allowed edge is queued with its exact key or a lower bound
+  // of it. Returns its evaluation, or nothing when no edge is allowed.
+  std::optional<Evaluation> settle_top() {
+    std::optional<Evaluation> settled_now;
+    Index settled_edge = kInvalid;
+    while (!queue_.empty()) {
+      const Index e = queue_.top();
+      if (queue_.value(e).settled) {
+        if (e == settled_edge) return settled_now;
+        return evaluate(e);
+      }
+      const Evaluation evaluation = evaluate(e);
+      store(e, evaluation);
+      if (evaluation.allowed) {
+        settled_now = evaluation;
+        settled_edge = e;
+      }
+    }
+    return std::nullopt;
   }
 
   void begin_region() {
@@ -358,19 +432,19 @@ class Decimator {
     } while (g != start);
   }
 
-  void collapse_cheapest() {
+  void collapse_cheapest(const Evaluation& evaluation) {
     const Index e = queue_.top();
     const Index h = ascending(e);
     const Index a = mesh_.tail(h);
     const Index b = mesh_.tip(h);
     const Index u1 = mesh_.opposite(h);
     const Index u2 = mesh_.opposite(HalfEdgeMesh::twin(h));
-    const Evaluation evaluation = evaluate(e);
     const Index survivor = evaluation.placement.keeps_b ? b : a;
     dequeue_around(a);
     dequeue_around(b);
     const int merged = valence_[a] + valence_[b] - 4;
     quadrics_[survivor] = quadrics_[a] + quadrics_[b];
+    slack_[survivor] = numeric::merged_slack(slack_[a], slack_[b], quadrics_[survivor]);
     mesh_.collapse(survivor == a ? HalfEdgeMesh::twin(h) : h);
     mesh_.set_position(survivor, evaluation.placement.position);
     correspondence_[survivor] = evaluation.placement.correspondence;
@@ -378,7 +452,7 @@ class Decimator {
     --valence_[u1];
     --valence_[u2];
     collect_after_collapse(survivor, u1, u2);
-    for (const Index near : near_) store(near, evaluate(near));
+    for (const Index near : near_) unsettle(near);
     if (options_.check_invariants) check("collapse");
   }
 
@@ -498,11 +572,18 @@ class Decimator {
     for (Index e = 0; e < mesh_.edge_slots(); ++e) {
       if (!mesh_.edge_live(e)) continue;
       const Evaluation fresh = evaluate(e, Reuse::kNo);
-      const bool queued = queue_.contains(e);
-      if (fresh.allowed != queued || (queued && (fresh.cost != queue_.key(e).cost ||
-                                                 !same_bits(fresh.projected, queue_.value(e))))) {
-        throw std::logic_error(where + "stale cache for edge " + std::to_string(e));
+      if (!queue_.contains(e)) {
+        if (fresh.allowed) throw std::logic_error(where + "allowed edge " + std::to_string(e) + " not queued");
+        continue;
       }
+      const Queued& queued = queue_.value(e);
+      const EdgeKey& key = queue_.key(e);
+      const Index h = ascending(e);
+      const bool stale = key.a != mesh_.tail(h) || key.b != mesh_.tip(h) ||
+                         (queued.settled && (!fresh.allowed || fresh.cost != key.cost)) ||
+                         (fresh.allowed && !(key.cost <= fresh.cost)) ||
+                         (fresh.allowed && queued.has_projection && !same_bits(fresh.projected, queued.projected));
+      if (stale) throw std::logic_error(where + "stale cache for edge " + std::to_string(e));
     }
   }
 
@@ -512,7 +593,9 @@ class Decimator {
   std::vector<Quadric> quadrics_;
   std::vector<VertexIndex> correspondence_;
   std::vector<std::uint8_t> valence_;  // 5..7 throughout, 8 at most for a moment
-  EdgeQueue<Placement> queue_;
+  std::vector<double> slack_;          // per vertex: its quadric's slack (quadric_floor.hpp)
+  double coordinate_bound_ = 0.0;      // bounds every coordinate of every placement
+  EdgeQueue<Queued> queue_;
   std::vector<Index> region_mark_;  // per vertex: region_stamp_ when in region_
   Index region_stamp_ = 0;
   std::vector<Index> region_;
