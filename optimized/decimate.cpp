@@ -13,6 +13,7 @@
 #include "core/numeric/quadric.hpp"
 #include "core/numeric/quadric_floor.hpp"
 #include "core/numeric/surface_stars.hpp"
+#include "optimized/cached_valences.hpp"
 #include "optimized/check.hpp"
 #include "optimized/edge_queue.hpp"
 
@@ -562,12 +563,8 @@ class Decimator {
   void check(const char* after) {
     const std::string where = std::string("decimate: after a ") + after + ": ";
     if (const std::string problem = mesh_.validate(); !problem.empty()) throw std::logic_error(where + problem);
-    for (Index v = 0; v < mesh_.vertex_slots(); ++v) {
-      if (!mesh_.vertex_live(v)) continue;
-      const Index valence = mesh_.valence(v);
-      if (valence != valence_[v] || valence < 5 || valence > 7) {
-        throw std::logic_error(where + "vertex " + std::to_string(v) + " has valence " + std::to_string(valence));
-      }
+    if (const std::string problem = cached_valence_problem(mesh_, valence_); !problem.empty()) {
+      throw std::logic_error(where + problem);
     }
     for (Index e = 0; e < mesh_.edge_slots(); ++e) {
       if (!mesh_.edge_live(e)) continue;
