@@ -62,6 +62,7 @@ RemeshResult run_remesh_pipeline(const TriangleSoup& input, const RemeshOptions&
     decimation.slide_tolerance = options.feature_slide;
     decimation.check_invariants = options.check_invariants;
     decimation.on_progress = options.on_progress;
+    decimation.threads = options.threads;
     result.stop_reason = Phases::decimate(mesh, decimation).stop_reason;
     if (finish(Stage::decimate)) return done();
   } else {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -16,6 +17,7 @@
 #include "optimized/cached_valences.hpp"
 #include "optimized/check.hpp"
 #include "optimized/edge_queue.hpp"
+#include "optimized/parallel_for.hpp"
 
 namespace mesh567::optimized {
 namespace {
@@ -57,6 +59,9 @@ struct Queued {
 // which the key's endpoints reveal.
 enum class Reuse : bool { kNo, kQueued };
 
+// Below this many vertices per range a thread costs more than it saves.
+constexpr std::size_t kMinVerticesPerThread = 16384;
+
 class Decimator {
  public:
   Decimator(HalfEdgeMesh& mesh, const DecimateOptions& options, const numeric::SurfaceStars& surface)
@@ -69,14 +74,24 @@ class Decimator {
     region_mark_.assign(slots, 0);
     double reach = 0.0;
     for (const Vec3& p : surface.positions()) reach = std::max({reach, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
-    for (Index v = 0; v < slots; ++v) {
-      if (!mesh_.vertex_live(v)) continue;
-      valence_[v] = static_cast<std::uint8_t>(mesh_.valence(v));
-      quadrics_[v] = initial_quadric(v);
-      correspondence_[v] = surface_.nearest_star_vertex(position(v));
-      const Vec3& p = position(v);
-      reach = std::max({reach, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
-    }
+    // Each vertex's start values depend on the mesh and S only (§0.4), so ranges of vertices run on
+    // threads of their own; the largest coordinate is a maximum, whatever the split.
+    const unsigned ranges = thread_count(options_.threads);
+    std::vector<double> range_reach(ranges, 0.0);
+    std::atomic<std::size_t> next_range{0};
+    parallel_for(slots, options_.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
+      double far = 0.0;
+      for (auto v = static_cast<Index>(begin); v < end; ++v) {
+        if (!mesh_.vertex_live(v)) continue;
+        valence_[v] = static_cast<std::uint8_t>(mesh_.valence(v));
+        quadrics_[v] = initial_quadric(v);
+        correspondence_[v] = surface_.nearest_star_vertex(position(v));
+        const Vec3& p = position(v);
+        far = std::max({far, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+      }
+      range_reach[next_range++] = far;
+    });
+    for (const double far : range_reach) reach = std::max(reach, far);
     // Every placement is a vertex position or a point landed on a triangle of S: inside the box of both
     // up to the closest-point formula's rounding, which the factor covers many times over.
     coordinate_bound_ = reach * 1.001;

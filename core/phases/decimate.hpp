@@ -36,6 +36,10 @@ struct DecimateOptions {
   //! every cached edge cost and admissibility against a fresh evaluation; throw std::logic_error on a
   //! violation. O(E) per operation.
   bool check_invariants = false;
+  //! Threads for the optimized implementation's start (every vertex's quadric and correspondence, in
+  //! contiguous vertex ranges); 0 means std::thread::hardware_concurrency(). The collapses are sequential,
+  //! so the result does not depend on it; the reference runs on one thread.
+  unsigned threads = 0;
   //! Told the faces removed so far every kProgressInterval collapses and flips, and at the end.
   ProgressCallback on_progress;
 };
