@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -389,8 +390,7 @@ class Decimator {
   // neighbours changed) that has no endpoint in the region. The reference re-evaluates a superset (every
   // edge with an endpoint in the closed neighbourhood of all changed vertices); the edges left out
   // depend on nothing that changed, which check_invariants verifies after every operation.
-  template <std::size_t N>
-  void collect_near(const std::array<Index, N>& opposite_of) {
+  void collect_near(std::span<const Index> opposite_of) {
     near_.clear();
     for (const Index v : region_) {
       const Index start = mesh_.out(v);
@@ -418,7 +418,9 @@ class Decimator {
   }
 
   // After a collapse into s with opposite vertices u1, u2: the closed neighbourhood of s (valences,
-  // neighbour sets, the position of s) and the edges opposite u1 and u2 (their valences).
+  // neighbour sets, the position of s) and the edges opposite u1 or u2 where that vertex's valence is
+  // now 5. An edge opposite u with no endpoint in N[s] depends on u only through rule 2, d(u) >= 6, and
+  // d(u) just fell by one: from 7 nothing changes, from 6 the edge is forbidden now.
   void collect_after_collapse(Index s, Index u1, Index u2) {
     begin_region();
     add_to_region(s);
@@ -428,7 +430,12 @@ class Decimator {
       add_to_region(mesh_.tip(g));
       g = mesh_.rotate(g);
     } while (g != start);
-    collect_near(std::array<Index, 2>{u1, u2});
+    std::array<Index, 2> fell_to_five{};
+    std::size_t count = 0;
+    for (const Index u : {u1, u2}) {
+      if (valence_[u] < 6) fell_to_five[count++] = u;
+    }
+    collect_near(std::span<const Index>(fell_to_five.data(), count));
   }
 
   // Around a flip of (x, y) into (o1, o2): the four vertices (valences, neighbours, faces) and the edges

@@ -1,11 +1,14 @@
 #pragma once
-//! The decimation's priority queue: an indexed binary min-heap of edges keyed by (cost, a, b), with the
+//! The decimation's priority queue: an indexed 4-ary min-heap of edges keyed by (cost, a, b), with the
 //! key stored in the heap entry (no pointer chase per comparison) and each edge's heap position kept, so
-//! that an edge's key can be replaced or removed in O(log E). The pop order is the key order, which is
+//! that an edge's key can be replaced or removed in O(log E). Four children per node halve the depth of
+//! a binary heap and put siblings on one or two cache lines: a large mesh's heap does not fit in cache,
+//! and its levels, not the comparisons, are what a sift pays for. The pop order is the key order, which is
 //! what makes it interchangeable with the reference's std::set of keys. Each queued edge also carries a
 //! Value, kept in a slot pool so that sifting moves only the small heap entries; memory is O(queued
 //! edges), not O(E).
 
+#include <algorithm>
 #include <cstdint>
 #include <tuple>
 #include <utility>
@@ -70,7 +73,7 @@ class EdgeQueue {
     heap_[at] = heap_.back();
     heap_.pop_back();
     position_[heap_[at].edge] = at;
-    if (at > 0 && heap_[at].key < heap_[(at - 1) / 2].key) {
+    if (at > 0 && heap_[at].key < heap_[parent(at)].key) {
       sift_up(at);
     } else {
       sift_down(at);
@@ -90,7 +93,9 @@ class EdgeQueue {
     }
     entries = {};
     for (std::size_t i = 0; i < heap_.size(); ++i) position_[heap_[i].edge] = static_cast<Index>(i);
-    for (std::size_t i = heap_.size() / 2; i-- > 0;) sift_down(static_cast<Index>(i));
+    for (std::size_t i = heap_.size() / kArity + 1; i-- > 0;) {
+      if (i < heap_.size()) sift_down(static_cast<Index>(i));
+    }
   }
 
  private:
@@ -100,6 +105,9 @@ class EdgeQueue {
     Index slot = 0;  // into values_; fills what would be padding
   };
   static constexpr Index kAbsent = kInvalid;
+  static constexpr Index kArity = 4;
+
+  static Index parent(Index at) { return (at - 1) / kArity; }
 
   Index take_slot(const Value& value) {
     if (free_slots_.empty()) {
@@ -120,10 +128,10 @@ class EdgeQueue {
   void sift_up(Index at) {
     const Entry moving = heap_[at];
     while (at > 0) {
-      const Index parent = (at - 1) / 2;
-      if (!(moving.key < heap_[parent].key)) break;
-      place(at, heap_[parent]);
-      at = parent;
+      const Index up = parent(at);
+      if (!(moving.key < heap_[up].key)) break;
+      place(at, heap_[up]);
+      at = up;
     }
     place(at, moving);
   }
@@ -132,9 +140,13 @@ class EdgeQueue {
     const Entry moving = heap_[at];
     const auto n = static_cast<Index>(heap_.size());
     for (;;) {
-      Index child = 2 * at + 1;
-      if (child >= n) break;
-      if (child + 1 < n && heap_[child + 1].key < heap_[child].key) ++child;
+      const Index first = kArity * at + 1;
+      if (first >= n) break;
+      Index child = first;
+      const Index last = std::min(first + kArity, n);
+      for (Index c = first + 1; c < last; ++c) {
+        if (heap_[c].key < heap_[child].key) child = c;
+      }
       if (!(heap_[child].key < moving.key)) break;
       place(at, heap_[child]);
       at = child;
