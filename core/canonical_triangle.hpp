@@ -3,15 +3,19 @@
 //! the numeric kernel takes a face's corners in canonical order, and every face order is by sorted triple.
 
 #include <algorithm>
+#include <array>
 
 #include "core/triangle_soup.hpp"
 
 namespace mesh567 {
 
-//! t rotated so that its smallest index comes first, orientation kept (the first of equal indices wins).
-inline Triangle canonical(Triangle t) {
-  std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-  return t;
+//! t rotated so that its smallest element comes first, orientation kept (the first of equal elements
+//! wins): vertex indices, or any handle ordered by its index. Only operator< is used.
+template <class T>
+constexpr std::array<T, 3> canonical(const std::array<T, 3>& t) {
+  if (!(t[1] < t[0]) && !(t[2] < t[0])) return t;
+  if (!(t[2] < t[1])) return {t[1], t[2], t[0]};
+  return {t[2], t[0], t[1]};
 }
 
 //! t's indices in ascending order (orientation lost): the key faces are ordered by.

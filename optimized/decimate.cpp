@@ -11,6 +11,8 @@
 #include <string>
 #include <tuple>
 
+#include "core/canonical_triangle.hpp"
+#include "core/decimation_rules.hpp"
 #include "core/numeric/face_geometry.hpp"
 #include "core/numeric/quadric.hpp"
 #include "core/numeric/quadric_floor.hpp"
@@ -26,11 +28,7 @@ namespace {
 using numeric::Quadric;
 
 // Corners rotated so the smallest vertex index comes first, orientation kept (§0.3).
-std::array<Index, 3> canonical(Index a, Index b, Index c) {
-  if (a < b && a < c) return {a, b, c};
-  if (b < c) return {b, c, a};
-  return {c, a, b};
-}
+std::array<Index, 3> canonical(Index a, Index b, Index c) { return mesh567::canonical(std::array<Index, 3>{a, b, c}); }
 
 struct Placement {
   Vec3 position{};
@@ -107,34 +105,14 @@ class Decimator {
   }
 
   DecimateResult run() {
-    DecimateResult result;
-    std::size_t faces = mesh_.live_faces();
-    result.faces_before = faces;
-    while (true) {
-      if (faces <= options_.target_faces) {
-        result.stop_reason = kTargetReached;
-        break;
-      }
-      if (std::optional<Evaluation> cheapest = settle_top()) {
-        collapse_cheapest(*cheapest);
-        faces -= 2;
-        ++result.collapses;
-        if (options_.on_progress && result.collapses % kProgressInterval == 0) {
-          options_.on_progress(decimation_progress(result.faces_before, faces, options_.target_faces));
-        }
-        continue;
-      }
-      ++result.flip_passes;
-      const std::size_t flipped = flip_pass();
-      if (flipped == 0) {
-        result.stop_reason = kNoFlipPossible;
-        break;
-      }
-      result.flips += flipped;
-    }
-    result.faces_after = faces;
-    if (options_.on_progress) options_.on_progress(decimation_progress(result.faces_before, faces, options_.target_faces));
-    return result;
+    return run_collapse_loop(
+        mesh_.live_faces(), options_,
+        [&] {
+          const std::optional<Evaluation> cheapest = settle_top();
+          if (cheapest) collapse_cheapest(*cheapest);
+          return cheapest.has_value();
+        },
+        [&] { return flip_pass(); });
   }
 
  private:
@@ -182,32 +160,12 @@ class Decimator {
   Placement placement(Index a, Index b, const Quadric& q) const {
     const Placement at_a{position(a), correspondence_[a], false};
     const Placement at_b{position(b), correspondence_[b], true};
-    if (pinned(a) && pinned(b)) return numeric::evaluate(q, at_b.position) < numeric::evaluate(q, at_a.position) ? at_b : at_a;
+    if (pinned(a) && pinned(b)) return slide_lands_on_b(q, at_a.position, at_b.position) ? at_b : at_a;
     if (pinned(a)) return at_a;
     if (pinned(b)) return at_b;
     const numeric::SurfaceStars::Landing landing =
-        surface_.land(unprojected_target(a, b, q), correspondence_[a], correspondence_[b]);
+        surface_.land(unprojected_target(q, position(a), position(b)), correspondence_[a], correspondence_[b]);
     return {landing.point, landing.correspondence};
-  }
-
-  Vec3 unprojected_target(Index a, Index b, const Quadric& q) const {
-    const Vec3 pa = position(a);
-    const Vec3 pb = position(b);
-    const Vec3 mid = (pa + pb) * 0.5;
-    if (const std::optional<Vec3> best = numeric::optimum(q)) {
-      if (squared_norm(*best - mid) <= squared_norm(pb - pa)) return *best;
-    }
-    const std::array<Vec3, 3> candidates{pa, pb, mid};
-    Vec3 chosen = candidates[0];
-    double chosen_error = numeric::evaluate(q, chosen);
-    for (std::size_t i = 1; i < candidates.size(); ++i) {
-      const double error = numeric::evaluate(q, candidates[i]);
-      if (error < chosen_error) {
-        chosen = candidates[i];
-        chosen_error = error;
-      }
-    }
-    return chosen;
   }
 
   // A vertex's neighbours in orientation order: its faces are (v, ring[k], ring[k + 1 mod n]).
@@ -265,13 +223,6 @@ class Decimator {
     return common;
   }
 
-  // §4.3 rule 3: the crease slide test for an edge between two pinned vertices.
-  bool slides(Index a, Index b, const Quadric& q) const {
-    if (!(options_.slide_tolerance > 0.0)) return false;
-    const double error = std::min(numeric::evaluate(q, position(a)), numeric::evaluate(q, position(b)));
-    return error <= options_.slide_tolerance * squared_norm(position(b) - position(a));
-  }
-
   const Placement* queued_placement(Index e, Index a, Index b) const {
     if (!queue_.contains(e) || !queue_.value(e).has_projection) return nullptr;
     const EdgeKey& queued = queue_.key(e);
@@ -280,16 +231,16 @@ class Decimator {
 
   // §4.3 rules 1-2 for the edge of h = a -> b, a < b.
   bool valences_allow(Index h) const {
-    const int merged = valence_[mesh_.tail(h)] + valence_[mesh_.tip(h)] - 4;
-    if (merged < 5 || merged > 7) return false;
-    return valence_[mesh_.opposite(h)] >= 6 && valence_[mesh_.opposite(HalfEdgeMesh::twin(h))] >= 6;
+    return collapse_valences_allowed(valence_[mesh_.tail(h)], valence_[mesh_.tip(h)], valence_[mesh_.opposite(h)],
+                                     valence_[mesh_.opposite(HalfEdgeMesh::twin(h))]);
   }
 
   // A lower bound of the key evaluate() would give edge (a, b), a < b, if allowed: its cost is
   // Q(p) + w|P(b) - P(a)|², rounded, and Q(p) >= -floor at any placement p.
   EdgeKey unsettled_key(Index a, Index b) const {
-    const double length_term = options_.length_weight * squared_norm(position(b) - position(a));
-    return {length_term - numeric::floor_of_sum(slack_[a], slack_[b], coordinate_bound_), a, b};
+    return {length_term(position(a), position(b), options_.length_weight) -
+                numeric::floor_of_sum(slack_[a], slack_[b], coordinate_bound_),
+            a, b};
   }
 
   Evaluation evaluate(Index e, Reuse reuse = Reuse::kQueued) {
@@ -302,24 +253,18 @@ class Decimator {
     const Ring ring_b = ring_of(b);
     if (common_neighbours(ring_a, ring_b) != 2) return result;
     const Quadric q = quadrics_[a] + quadrics_[b];
-    if (pinned(a) && pinned(b) && !slides(a, b, q)) return result;
+    if (pinned(a) && pinned(b) && !crease_slides(q, position(a), position(b), options_.slide_tolerance)) return result;
     const Placement* queued = reuse == Reuse::kQueued ? queued_placement(e, a, b) : nullptr;
     result.projected = queued != nullptr ? *queued : placement(a, b, q);
-    result.placement = result.projected;
-    if (!geometry_ok(a, ring_a, b, ring_b, result.placement.position)) {
-      if (pinned(a) || pinned(b)) return result;
-      const Placement at_a{position(a), correspondence_[a], false};
-      const Placement at_b{position(b), correspondence_[b], false};
-      if (geometry_ok(a, ring_a, b, ring_b, at_a.position)) {
-        result.placement = at_a;
-      } else if (geometry_ok(a, ring_a, b, ring_b, at_b.position)) {
-        result.placement = at_b;
-      } else {
-        return result;
-      }
-    }
+    const Placement at_a{position(a), correspondence_[a], false};
+    const Placement at_b{position(b), correspondence_[b], false};
+    const std::optional<Placement> chosen =
+        choose_placement(result.projected, at_a, at_b, pinned(a) || pinned(b),
+                         [&](const Vec3& p) { return geometry_ok(a, ring_a, b, ring_b, p); });
+    if (!chosen) return result;
     result.allowed = true;
-    result.cost = numeric::evaluate(q, result.placement.position) + options_.length_weight * squared_norm(position(b) - position(a));
+    result.placement = *chosen;
+    result.cost = collapse_cost(q, result.placement.position, position(a), position(b), options_.length_weight);
     return result;
   }
 
@@ -491,8 +436,7 @@ class Decimator {
     const Index y = mesh_.tip(h);
     const Index o1 = mesh_.opposite(h);
     const Index o2 = mesh_.opposite(t);
-    if (valence_[x] < 6 || valence_[y] < 6) return false;
-    if (valence_[o1] > 6 || valence_[o2] > 6) return false;
+    if (!flip_valences_allowed(valence_[x], valence_[y], valence_[o1], valence_[o2])) return false;
     if (mesh_.find_halfedge(o1, o2) != kInvalid) return false;
     const Vec3 n1 = face_normal(h);
     const Vec3 n2 = face_normal(t);
@@ -510,11 +454,7 @@ class Decimator {
                                      face_normal(HalfEdgeMesh::twin(mesh_.prev(h))),
                                      face_normal(HalfEdgeMesh::twin(mesh_.next(t))),
                                      face_normal(HalfEdgeMesh::twin(mesh_.prev(t)))};
-    for (const Vec3& n : around) {
-      if (n == Vec3{}) return false;
-      if (!(dot(n, n1) >= options_.flip_flatness) || !(dot(n, n2) >= options_.flip_flatness)) return false;
-    }
-    return true;
+    return flat_enough(around, n1, n2, options_.flip_flatness);
   }
 
   void flip_valences(Index x, Index y, Index o1, Index o2) {
@@ -625,11 +565,7 @@ class Decimator {
 }  // namespace
 
 DecimateResult decimate(HalfEdgeMesh& mesh, const DecimateOptions& options) {
-  if (!std::isfinite(options.flip_flatness) || !std::isfinite(options.length_weight) || options.length_weight < 0.0 ||
-      !std::isfinite(options.slide_tolerance) || options.slide_tolerance < 0.0) {
-    throw std::invalid_argument(
-        "decimate: flip_flatness must be finite, length_weight and slide_tolerance finite and >= 0");
-  }
+  check_decimate_options(options);
   for (Index v = 0; v < mesh.vertex_slots(); ++v) {
     if (!mesh.vertex_live(v)) continue;
     const Index valence = mesh.valence(v);

@@ -10,6 +10,8 @@
 #include <string>
 #include <tuple>
 
+#include "core/canonical_triangle.hpp"
+#include "core/decimation_rules.hpp"
 #include "core/numeric/face_geometry.hpp"
 #include "core/numeric/quadric.hpp"
 #include "core/numeric/surface_stars.hpp"
@@ -25,12 +27,6 @@ using HH = Mesh::HalfedgeHandle;
 using FH = Mesh::FaceHandle;
 
 std::size_t at(int idx) { return static_cast<std::size_t>(idx); }
-
-//! Corners rotated so the smallest vertex index comes first, orientation kept.
-std::array<VH, 3> canonical(std::array<VH, 3> c) {
-  std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
-  return c;
-}
 
 std::array<VH, 3> canonical_corners(const Mesh& mesh, FH f) {
   std::array<VH, 3> c{VH(-1), VH(-1), VH(-1)};
@@ -91,34 +87,15 @@ class Decimator {
   }
 
   DecimateResult run() {
-    DecimateResult result;
-    auto faces = static_cast<std::size_t>(std::distance(mesh_.faces().begin(), mesh_.faces().end()));
-    result.faces_before = faces;
-    while (true) {
-      if (faces <= options_.target_faces) {
-        result.stop_reason = kTargetReached;
-        break;
-      }
-      if (!queue_.empty()) {
-        collapse_cheapest();
-        faces -= 2;
-        ++result.collapses;
-        if (options_.on_progress && result.collapses % kProgressInterval == 0) {
-          options_.on_progress(decimation_progress(result.faces_before, faces, options_.target_faces));
-        }
-        continue;
-      }
-      ++result.flip_passes;
-      const std::size_t flipped = flip_pass();
-      if (flipped == 0) {
-        result.stop_reason = kNoFlipPossible;
-        break;
-      }
-      result.flips += flipped;
-    }
-    result.faces_after = faces;
-    if (options_.on_progress) options_.on_progress(decimation_progress(result.faces_before, faces, options_.target_faces));
-    return result;
+    const auto faces = static_cast<std::size_t>(std::distance(mesh_.faces().begin(), mesh_.faces().end()));
+    return run_collapse_loop(
+        faces, options_,
+        [&] {
+          if (queue_.empty()) return false;
+          collapse_cheapest();
+          return true;
+        },
+        [&] { return flip_pass(); });
   }
 
  private:
@@ -161,35 +138,12 @@ class Decimator {
   Placement placement(VH a, VH b, const Quadric& q) const {
     const Placement at_a{position(a), correspondence_[at(a.idx())], false};
     const Placement at_b{position(b), correspondence_[at(b.idx())], true};
-    if (pinned(a) && pinned(b)) return numeric::evaluate(q, at_b.position) < numeric::evaluate(q, at_a.position) ? at_b : at_a;
+    if (pinned(a) && pinned(b)) return slide_lands_on_b(q, at_a.position, at_b.position) ? at_b : at_a;
     if (pinned(a)) return at_a;
     if (pinned(b)) return at_b;
-    const numeric::SurfaceStars::Landing landing =
-        surface_.land(unprojected_target(a, b, q), correspondence_[at(a.idx())], correspondence_[at(b.idx())]);
+    const numeric::SurfaceStars::Landing landing = surface_.land(
+        unprojected_target(q, position(a), position(b)), correspondence_[at(a.idx())], correspondence_[at(b.idx())]);
     return {landing.point, landing.correspondence};
-  }
-
-  //! Where the quadric wants the merged vertex, before projection.
-  Vec3 unprojected_target(VH a, VH b, const Quadric& q) const {
-    const Vec3 pa = position(a);
-    const Vec3 pb = position(b);
-    const Vec3 mid = (pa + pb) * 0.5;
-    // An optimum farther from the midpoint than the edge is long comes from nearly parallel planes even
-    // when the determinant test passes; the endpoint candidates are safer there.
-    if (const std::optional<Vec3> best = numeric::optimum(q)) {
-      if (squared_norm(*best - mid) <= squared_norm(pb - pa)) return *best;
-    }
-    const std::array<Vec3, 3> candidates{pa, pb, mid};
-    Vec3 chosen = candidates[0];
-    double chosen_error = numeric::evaluate(q, chosen);
-    for (std::size_t i = 1; i < candidates.size(); ++i) {
-      const double error = numeric::evaluate(q, candidates[i]);
-      if (error < chosen_error) {
-        chosen = candidates[i];
-        chosen_error = error;
-      }
-    }
-    return chosen;
   }
 
   //! Whether moving every face around a or b, except the two on edge (a, b), to have p in place of a and
@@ -216,47 +170,30 @@ class Decimator {
     return true;
   }
 
-  //! The crease slide test for an edge between two pinned vertices (ALGORITHM.md 4.3 rule 3).
-  bool slides(VH a, VH b, const Quadric& q) const {
-    if (!(options_.slide_tolerance > 0.0)) return false;
-    const double error = std::min(numeric::evaluate(q, position(a)), numeric::evaluate(q, position(b)));
-    return error <= options_.slide_tolerance * squared_norm(position(b) - position(a));
-  }
-
   Evaluation evaluate(EH e) const {
     Evaluation result;
     const auto [a, b] = endpoints(e);
     const HH h = mesh_.find_halfedge(a, b);
     const VH u1 = opposite(h);
     const VH u2 = opposite(mesh_.opposite_halfedge_handle(h));
-    const std::size_t merged = mesh_.valence(a) + mesh_.valence(b) - 4;
-    if (merged < 5 || merged > 7) return result;
-    if (mesh_.valence(u1) < 6 || mesh_.valence(u2) < 6) return result;
+    if (!collapse_valences_allowed(mesh_.valence(a), mesh_.valence(b), mesh_.valence(u1), mesh_.valence(u2))) {
+      return result;
+    }
     // Link condition: u1 and u2 must be the only common neighbours, or the collapse pinches the surface.
     const std::vector<VH> na = neighbours(a);
     std::size_t common = 0;
     for (const VH w : mesh_.vv_range(b)) common += static_cast<std::size_t>(std::count(na.begin(), na.end(), w));
     if (common != 2) return result;
     const Quadric q = quadrics_[at(a.idx())] + quadrics_[at(b.idx())];
-    if (pinned(a) && pinned(b) && !slides(a, b, q)) return result;
-    result.placement = placement(a, b, q);
-    if (!geometry_ok(a, b, result.placement.position)) {
-      // Where the projected target turns a face over (typically across a crease), an endpoint often
-      // does not: it is on the surface already.
-      if (pinned(a) || pinned(b)) return result;
-      const Placement at_a{position(a), correspondence_[at(a.idx())], false};
-      const Placement at_b{position(b), correspondence_[at(b.idx())], false};
-      if (geometry_ok(a, b, at_a.position)) {
-        result.placement = at_a;
-      } else if (geometry_ok(a, b, at_b.position)) {
-        result.placement = at_b;
-      } else {
-        return result;
-      }
-    }
+    if (pinned(a) && pinned(b) && !crease_slides(q, position(a), position(b), options_.slide_tolerance)) return result;
+    const Placement at_a{position(a), correspondence_[at(a.idx())], false};
+    const Placement at_b{position(b), correspondence_[at(b.idx())], false};
+    const std::optional<Placement> chosen = choose_placement(placement(a, b, q), at_a, at_b, pinned(a) || pinned(b),
+                                                             [&](const Vec3& p) { return geometry_ok(a, b, p); });
+    if (!chosen) return result;
     result.allowed = true;
-    result.cost = numeric::evaluate(q, result.placement.position) +
-                  options_.length_weight * squared_norm(position(b) - position(a));
+    result.placement = *chosen;
+    result.cost = collapse_cost(q, result.placement.position, position(a), position(b), options_.length_weight);
     return result;
   }
 
@@ -323,14 +260,13 @@ class Decimator {
     const VH y = mesh_.to_vertex_handle(h);
     const VH o1 = opposite(h);
     const VH o2 = opposite(t);
-    if (mesh_.valence(x) < 6 || mesh_.valence(y) < 6) return false;
-    if (mesh_.valence(o1) > 6 || mesh_.valence(o2) > 6) return false;
+    if (!flip_valences_allowed(mesh_.valence(x), mesh_.valence(y), mesh_.valence(o1), mesh_.valence(o2))) return false;
     if (mesh_.find_halfedge(o1, o2).is_valid()) return false;
 
     const Vec3 n1 = face_normal(mesh_.face_handle(h));
     const Vec3 n2 = face_normal(mesh_.face_handle(t));
-    const std::array<VH, 3> new1 = canonical({o2, y, o1});
-    const std::array<VH, 3> new2 = canonical({o1, x, o2});
+    const std::array<VH, 3> new1 = canonical(std::array<VH, 3>{o2, y, o1});
+    const std::array<VH, 3> new2 = canonical(std::array<VH, 3>{o1, x, o2});
     if (numeric::is_degenerate(position(new1[0]), position(new1[1]), position(new1[2])) ||
         numeric::is_degenerate(position(new2[0]), position(new2[1]), position(new2[2]))) {
       return false;
@@ -341,11 +277,7 @@ class Decimator {
                           mesh_.next_halfedge_handle(t), mesh_.prev_halfedge_handle(t)}) {
       around.push_back(face_normal(mesh_.face_handle(mesh_.opposite_halfedge_handle(side))));
     }
-    for (const Vec3& n : around) {
-      if (n == Vec3{}) return false;
-      if (!(dot(n, n1) >= options_.flip_flatness) || !(dot(n, n2) >= options_.flip_flatness)) return false;
-    }
-    return true;
+    return flat_enough(around, n1, n2, options_.flip_flatness);
   }
 
   Vec3 face_normal(FH f) const {
@@ -420,11 +352,7 @@ class Decimator {
 }  // namespace
 
 DecimateResult decimate(Mesh& mesh, const DecimateOptions& options) {
-  if (!std::isfinite(options.flip_flatness) || !std::isfinite(options.length_weight) || options.length_weight < 0.0 ||
-      !std::isfinite(options.slide_tolerance) || options.slide_tolerance < 0.0) {
-    throw std::invalid_argument(
-        "decimate: flip_flatness must be finite, length_weight and slide_tolerance finite and >= 0");
-  }
+  check_decimate_options(options);
   for (const VH v : mesh.vertices()) {
     const std::size_t valence = mesh.valence(v);
     if (mesh.is_boundary(v) || valence < 5 || valence > 7) {

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/canonical_triangle.hpp"
+
 namespace mesh567::reference {
 
 Mesh to_openmesh(const TriangleSoup& soup) {
@@ -33,8 +35,7 @@ TriangleSoup to_soup(const Mesh& mesh) {
     Triangle t{};
     int i = 0;
     for (const auto v : mesh.fv_range(f)) t[static_cast<std::size_t>(i++)] = new_index[static_cast<std::size_t>(v.idx())];
-    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-    soup.triangles.push_back(t);
+    soup.triangles.push_back(canonical(t));
   }
   std::sort(soup.triangles.begin(), soup.triangles.end());
   return soup;

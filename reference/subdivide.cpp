@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/canonical_triangle.hpp"
+
 namespace mesh567::reference {
 namespace {
 
@@ -32,8 +34,7 @@ std::vector<Triangle> sorted_faces(const Mesh& mesh) {
     Triangle t{};
     std::size_t k = 0;
     for (const auto v : mesh.fv_range(f)) t[k++] = static_cast<VertexIndex>(v.idx());
-    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-    faces.push_back(t);
+    faces.push_back(canonical(t));
   }
   std::sort(faces.begin(), faces.end());
   return faces;
