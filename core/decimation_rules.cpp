@@ -15,15 +15,6 @@ void check_decimate_options(const DecimateOptions& options) {
   }
 }
 
-bool collapse_valences_allowed(unsigned da, unsigned db, unsigned du1, unsigned du2) {
-  const unsigned merged = da + db - 4;
-  return merged >= 5 && merged <= 7 && du1 >= 6 && du2 >= 6;
-}
-
-bool flip_valences_allowed(unsigned dx, unsigned dy, unsigned do1, unsigned do2) {
-  return dx >= 6 && dy >= 6 && do1 <= 6 && do2 <= 6;
-}
-
 bool flat_enough(std::span<const Vec3> normals, const Vec3& n1, const Vec3& n2, double flatness) {
   for (const Vec3& n : normals) {
     if (n == Vec3{}) return false;
@@ -60,14 +51,6 @@ Vec3 unprojected_target(const numeric::Quadric& q, const Vec3& pa, const Vec3& p
     }
   }
   return chosen;
-}
-
-double length_term(const Vec3& pa, const Vec3& pb, double length_weight) {
-  return length_weight * squared_norm(pb - pa);
-}
-
-double collapse_cost(const numeric::Quadric& q, const Vec3& p, const Vec3& pa, const Vec3& pb, double length_weight) {
-  return numeric::evaluate(q, p) + length_term(pa, pb, length_weight);
 }
 
 }  // namespace mesh567

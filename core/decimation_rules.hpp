@@ -20,7 +20,11 @@ void check_decimate_options(const DecimateOptions& options);
 
 //! §4.3 rules 1-2 from the valences of the endpoints (da, db) and of the opposite vertices (du1, du2):
 //! da + db - 4 in 5..7, du1 >= 6 and du2 >= 6.
-bool collapse_valences_allowed(unsigned da, unsigned db, unsigned du1, unsigned du2);
+//! Inline: it runs for every edge an operation touches.
+inline bool collapse_valences_allowed(unsigned da, unsigned db, unsigned du1, unsigned du2) {
+  const unsigned merged = da + db - 4;
+  return merged >= 5 && merged <= 7 && du1 >= 6 && du2 >= 6;
+}
 
 //! §4.3 rule 3's crease slide test for an edge between two pinned vertices at pa and pb, q = Q_a + Q_b:
 //! tolerance > 0 and min(Q(pa), Q(pb)) <= tolerance * |pb - pa|².
@@ -35,13 +39,20 @@ bool slide_lands_on_b(const numeric::Quadric& q, const Vec3& pa, const Vec3& pb)
 Vec3 unprojected_target(const numeric::Quadric& q, const Vec3& pa, const Vec3& pb);
 
 //! The cost's length term w * |pb - pa|², computed exactly as collapse_cost computes it.
-double length_term(const Vec3& pa, const Vec3& pb, double length_weight);
+inline double length_term(const Vec3& pa, const Vec3& pb, double length_weight) {
+  return length_weight * squared_norm(pb - pa);
+}
 
 //! §4.3's cost Q(p) + w * |pb - pa|².
-double collapse_cost(const numeric::Quadric& q, const Vec3& p, const Vec3& pa, const Vec3& pb, double length_weight);
+inline double collapse_cost(const numeric::Quadric& q, const Vec3& p, const Vec3& pa, const Vec3& pb,
+                            double length_weight) {
+  return numeric::evaluate(q, p) + length_term(pa, pb, length_weight);
+}
 
 //! §4.5 rule 1 for a flip of (x, y) into (o1, o2): d(x) >= 6, d(y) >= 6, d(o1) <= 6, d(o2) <= 6.
-bool flip_valences_allowed(unsigned dx, unsigned dy, unsigned do1, unsigned do2);
+inline bool flip_valences_allowed(unsigned dx, unsigned dy, unsigned do1, unsigned do2) {
+  return dx >= 6 && dy >= 6 && do1 <= 6 && do2 <= 6;
+}
 
 //! §4.5 rule 4 given the unit normals of the eight faces of G (f1's n1 and f2's n2 among them): none is
 //! the zero vector and each has dot products >= flatness with n1 and with n2.
