@@ -26,6 +26,15 @@ NearestVertexGrid::NearestVertexGrid(std::vector<Vec3> points) : points_(std::mo
     sorted_.emplace_back(key(cell_of(points_[i])), static_cast<VertexIndex>(i));
   }
   std::sort(sorted_.begin(), sorted_.end());
+  const auto columns = static_cast<std::size_t>(cells_per_axis_ * cells_per_axis_);
+  column_start_.assign(columns + 1, 0);
+  const auto per_axis = static_cast<std::uint64_t>(cells_per_axis_);
+  for (const auto& entry : sorted_) {
+    const std::uint64_t x = entry.first >> 42U;
+    const std::uint64_t y = (entry.first >> 21U) & ((std::uint64_t{1} << 21U) - 1U);
+    ++column_start_[x * per_axis + y + 1];
+  }
+  for (std::size_t c = 0; c < columns; ++c) column_start_[c + 1] += column_start_[c];
 }
 
 NearestVertexGrid::Cell NearestVertexGrid::cell_of(const Vec3& p) const {
@@ -53,8 +62,11 @@ VertexIndex NearestVertexGrid::nearest(const Vec3& query) const {
     z_hi = std::min(z_hi, last);
     if (z_lo > z_hi) return;
     const std::uint64_t end = key({x, y, z_hi});
-    auto it = std::lower_bound(sorted_.begin(), sorted_.end(), std::pair<std::uint64_t, VertexIndex>{key({x, y, z_lo}), 0});
-    for (; it != sorted_.end() && it->first <= end; ++it) {
+    const auto column = static_cast<std::size_t>(x * cells_per_axis_ + y);
+    const auto column_end = sorted_.begin() + column_start_[column + 1];
+    auto it = std::lower_bound(sorted_.begin() + column_start_[column], column_end,
+                               std::pair<std::uint64_t, VertexIndex>{key({x, y, z_lo}), 0});
+    for (; it != column_end && it->first <= end; ++it) {
       const double distance2 = squared_norm(points_[it->second] - query);
       if (distance2 < best_distance2 || (distance2 == best_distance2 && it->second < best)) {
         best = it->second;

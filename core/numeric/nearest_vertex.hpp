@@ -13,7 +13,9 @@
 namespace mesh567::numeric {
 
 //! A uniform grid over the points' bounding box with cells about diagonal / sqrt(n) wide (surface
-//! samples then fill O(n) cells with O(1) points each), stored as sorted (cell, point) pairs.
+//! samples then fill O(n) cells with O(1) points each), stored as sorted (cell, point) pairs, with where
+//! each column of cells (x, y, all z) begins among them: at most about n columns, since a grid of
+//! cells diagonal / sqrt(n) wide has at most sqrt(n) + 1 of them per axis.
 class NearestVertexGrid {
  public:
   //! Precondition: `points` is not empty and every coordinate is finite. O(n log n).
@@ -33,6 +35,7 @@ class NearestVertexGrid {
   double cell_size_ = 1.0;
   std::int64_t cells_per_axis_ = 1;
   std::vector<std::pair<std::uint64_t, VertexIndex>> sorted_;
+  std::vector<std::uint32_t> column_start_;  // column x * cells_per_axis_ + y is sorted_[start[c], start[c + 1])
 };
 
 }  // namespace mesh567::numeric
