@@ -6,14 +6,16 @@ Usage: python3 bench/run_all.py [--build build/release] [--quick]
 - conversion_bench and decimation_bench (Google Benchmark, JSON into bench/results/), and pipeline_bench
   one benchmark per process (so that each peak RSS is that input's own), on irregular spheres, noisy tori
   of genus 1-5, CGAL's bunny00 and armadillo, and bunny00 after two midpoint subdivisions (~1.2M faces);
-- the whole command-line pipeline (read, convert, decimate, enhance, write) on the 1M-face sphere and on
-  the subdivided bunny under /usr/bin/time -v, on 1 and 2 threads, for wall time, peak resident memory
-  and the seconds of each stage;
-- one Markdown block between <!-- bench:begin --> and <!-- bench:end --> in bench/README.md, and the plot
-  bench/results/decimation.svg (seconds per removed face against input size, every decimator).
+- the whole command-line pipeline (read, convert, decimate, enhance, write) under /usr/bin/time -v on the
+  1M-face sphere, the 1M-face genus-3 torus, the subdivided bunny and the horse on 1 and 2 threads, and on
+  armadillo subdivided twice and a 4M-face sphere on 2 threads, for wall time, peak resident memory and
+  the seconds of each stage;
+- one Markdown block between <!-- bench:begin --> and <!-- bench:end --> in bench/README.md (issue #12's
+  goals, each met or its gap, then the tables), and the plot bench/results/decimation.svg (seconds per
+  removed face against input size, every decimator).
 
 --quick leaves out every case of ~3M converted faces or more and the command-line runs (about 5
-minutes instead of ~20). The machine is shared: compare peers within one run, not across runs.
+minutes instead of ~35). The machine is shared: compare peers within one run, not across runs.
 """
 import argparse
 import json
