@@ -4,24 +4,25 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
-#include <map>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "app/input_options.hpp"
+#include "app/named_choice.hpp"
+#include "app/progress_display.hpp"
 #include "app/whole_number.hpp"
-#include "core/input_error.hpp"
 #include "core/io/atomic_file.hpp"
-#include "core/io/read_mesh.hpp"
 #include "core/io/write_mesh.hpp"
 #include "core/mesh_stats.hpp"
 #include "core/metrics/surface_distance.hpp"
 #include "core/metrics/triangle_bvh.hpp"
 #include "core/metrics/triangle_quality.hpp"
 #include "core/remesh_options.hpp"
-#include "core/validate.hpp"
 #include "optimized/remesh.hpp"
 #include "reference/remesh.hpp"
 
@@ -36,8 +37,7 @@ struct RemeshArguments {
   bool no_decimate = false;
   bool no_enhance = false;
   std::optional<Stage> stop_after;
-  bool weld = false;
-  std::uint64_t max_faces = ReadOptions{}.max_faces;
+  InputArguments input_options;
   bool force = false;
   bool quiet = false;
   std::string stats_json;
@@ -62,6 +62,32 @@ void require_writable_folder(const std::filesystem::path& output) {
   if (error) throw OutputError("cannot write " + output.string() + ": " + folder.string() + ": " + error.message());
 }
 
+//! The path and, when it is large enough to take a while, its size: "bunny.off (45.2 MB)".
+std::string described(const std::string& path) {
+  std::error_code error;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, error);
+  if (error || bytes < 1'000'000) return path;
+  char size[32];
+  std::snprintf(size, sizeof size, " (%.1f MB)", static_cast<double>(bytes) / 1e6);
+  return path + size;
+}
+
+//! The stage that runs after `finished`, if the options run one.
+std::optional<Stage> next_stage(const std::string& finished, const RemeshOptions& options) {
+  constexpr Stage order[] = {Stage::low_valence, Stage::subdivide, Stage::high_valence, Stage::decimate,
+                             Stage::enhance};
+  bool after = false;
+  for (const Stage stage : order) {
+    if (after) {
+      if ((stage == Stage::decimate && !options.decimate) || (stage == Stage::enhance && !options.enhance)) continue;
+      return stage;
+    }
+    after = finished == stage_name(stage);
+    if (after && options.stop_after == stage) return std::nullopt;
+  }
+  return std::nullopt;
+}
+
 void run_remesh(RemeshArguments args) {
   if (same_file(args.input, args.output) && !args.force) {
     throw CLI::ValidationError("-o", "the output " + args.output + " is the input; pass --force to overwrite it");
@@ -73,16 +99,10 @@ void run_remesh(RemeshArguments args) {
   if (!args.stats_json.empty()) require_writable_folder(args.stats_json);
   const auto start = std::chrono::steady_clock::now();
 
-  ReadOptions read_options;
-  read_options.weld = args.weld;
-  read_options.max_faces = args.max_faces;
-  ReadReport report = read_mesh(args.input, read_options);
-  const std::size_t dropped = drop_unreferenced_vertices(report.soup);
-  if (dropped > 0) std::cerr << "note: " << args.input << ": " << dropped << " unreferenced vertices dropped\n";
-  const ValidationReport validation = validate_input(report.soup);
-  if (!validation.valid) {
-    throw InputError({args.input, std::nullopt, std::nullopt}, validation.problems.front());
-  }
+  ProgressDisplay display(!args.quiet && ProgressDisplay::stderr_is_terminal());
+  display.begin("reading " + described(args.input));
+  const LoadedInput input = load_command_input(args.input, args.input_options, true);
+  display.idle();
 
   RemeshOptions options = args.options;
   options.target_faces = args.target_faces;
@@ -90,30 +110,46 @@ void run_remesh(RemeshArguments args) {
   options.enhance = !args.no_enhance;
   options.stop_after = args.stop_after;
   if (!args.quiet) {
-    options.on_stage = [](const StageReport& stage) {
-      std::fprintf(stderr, "%-10s %9.3f s  %10zu vertices  %10zu faces\n", stage.name.c_str(), stage.seconds,
-                   stage.vertices, stage.faces);
+    options.on_stage = [&display, &options](const StageReport& stage) {
+      char line[128];
+      std::snprintf(line, sizeof line, "%-10s %9.3f s  %10zu vertices  %10zu faces\n", stage.name.c_str(),
+                    stage.seconds, stage.vertices, stage.faces);
+      display.print(line);
+      const std::optional<Stage> next = next_stage(stage.name, options);
+      // Enhancement reports at the end of each iteration; until the first, the line says which one runs.
+      if (next == Stage::enhance) {
+        display.begin("enhance    iteration 1 of " + std::to_string(options.iterations));
+      } else if (next) {
+        display.begin(stage_name(*next));
+      } else {
+        display.idle();
+      }
     };
+    options.on_progress = [&display](const ProgressUpdate& update) { display.update(update); };
   }
+  // The pipeline analyses the input (features, surface stars) before its first stage starts.
+  display.begin(std::string("analysing the input, then ") + stage_name(Stage::low_valence));
   // Both implementations produce the same mesh (the differential tests prove it); optimized is faster.
-  const RemeshResult result = args.implementation == "reference" ? reference::remesh(report.soup, options)
-                                                                 : optimized::remesh(report.soup, options);
+  const RemeshResult result = args.implementation == "reference" ? reference::remesh(input, options)
+                                                                 : optimized::remesh(input, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const MeshStats input_stats = compute_stats(report.soup);
+  display.begin("measuring");
+  const MeshStats input_stats = compute_stats(input.soup);
   const MeshStats output_stats = compute_stats(result.mesh);
   if (!args.stats_json.empty()) {
     nlohmann::json json;
     json["input"] = to_json(input_stats);
     json["output"] = to_json(output_stats);
+    if (input.repair) json["repair"] = to_json(*input.repair);
     json["stages"] = nlohmann::json::array();
     for (const StageReport& stage : result.stages) {
       json["stages"].push_back(
           {{"name", stage.name}, {"seconds", stage.seconds}, {"vertices", stage.vertices}, {"faces", stage.faces}});
     }
     // Fidelity is measured only when asked for: on million-face meshes it costs seconds.
-    json["hausdorff"] = metrics::to_json(metrics::surface_distance(report.soup, result.mesh));
-    json["quality"] = metrics::to_json(metrics::triangle_quality(result.mesh, metrics::TriangleBvh(report.soup)));
+    json["hausdorff"] = metrics::to_json(metrics::surface_distance(input.soup, result.mesh));
+    json["quality"] = metrics::to_json(metrics::triangle_quality(result.mesh, metrics::TriangleBvh(input.soup)));
     json["stop_reason"] = result.stop_reason;
     json["subdivided"] = result.subdivided;
     json["implementation"] = args.implementation;
@@ -121,12 +157,14 @@ void run_remesh(RemeshArguments args) {
     // The statistics go first and the mesh last: a failure on either leaves no new output behind.
     write_file_atomically(args.stats_json, json.dump(2) + "\n");
   }
+  display.begin("writing " + args.output);
   try {
     write_mesh(args.output, result.mesh);
   } catch (...) {
     if (!args.stats_json.empty()) std::filesystem::remove(args.stats_json);
     throw;
   }
+  display.idle();
   if (!args.quiet) {
     std::cout << to_text(output_stats) << "stop reason: " << result.stop_reason << "\n";
   }
@@ -146,12 +184,15 @@ void add_remesh_command(CLI::App& app) {
       ->transform(whole_number("faces", "", 1, std::numeric_limits<std::uint64_t>::max()));
   command->add_flag("--no-decimate", args->no_decimate, "Skip decimation (faster, 9x the faces)");
   command->add_flag("--no-enhance", args->no_enhance, "Skip geometry enhancement");
-  const std::map<std::string, Stage> stages{{"low", Stage::low_valence},
-                                            {"subdivide", Stage::subdivide},
-                                            {"high", Stage::high_valence},
-                                            {"decimate", Stage::decimate}};
-  command->add_option("--stop-after", args->stop_after, "Stop after this stage")
-      ->transform(CLI::CheckedTransformer(stages, CLI::ignore_case));
+  const std::vector<std::pair<std::string, Stage>> stages{{"low", Stage::low_valence},
+                                                          {"subdivide", Stage::subdivide},
+                                                          {"high", Stage::high_valence},
+                                                          {"decimate", Stage::decimate}};
+  command
+      ->add_option("--stop-after", args->stop_after,
+                   "Stop after this stage: low (low-valence removal), subdivide, high (high-valence removal), decimate")
+      ->transform(named_choice(stages))
+      ->type_name(choice_names(stages));
   command->add_option("--alpha", args->options.alpha, "High-valence relaxation weight α")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -175,10 +216,7 @@ void add_remesh_command(CLI::App& app) {
                       "Threads for the parallel steps of --impl optimized (0: all cores); the output is the same")
       ->transform(whole_number("threads", " (0: all cores)"))
       ->capture_default_str();
-  command->add_flag("--weld", args->weld, "Merge exactly coincident vertices of indexed formats first");
-  command->add_option("--max-faces", args->max_faces, "Reject inputs declaring more faces than this")
-      ->transform(whole_number("faces", "", 1, std::numeric_limits<std::uint64_t>::max()))
-      ->capture_default_str();
+  add_input_options(*command, args->input_options);
   command->add_flag("--force", args->force, "Allow the output to overwrite the input");
   command->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
   command->add_option("--stats-json", args->stats_json, "Write statistics of the run as JSON to this file");

@@ -11,66 +11,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
+#include "verify/support/cli_fixture.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CommandResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-class CliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("mesh567_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  CommandResult run(const std::string& arguments) const {
-    const fs::path out = dir_ / "stdout.txt";
-    const fs::path err = dir_ / "stderr.txt";
-    const std::string command =
-        std::string(MESH567_CLI) + " " + arguments + " >" + out.string() + " 2>" + err.string();
-    const int status = std::system(command.c_str());
-    CommandResult result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = slurp(out);
-    result.err = slurp(err);
-    fs::remove(out);
-    fs::remove(err);
-    return result;
-  }
-
-  fs::path write(const std::string& name, const std::string& contents) const {
-    const fs::path path = dir_ / name;
-    std::ofstream(path, std::ios::binary) << contents;
-    return path;
-  }
-
-  //! Files in the work folder other than the ones the test wrote itself.
-  std::size_t files_in_dir() const {
-    std::size_t n = 0;
-    for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir_)) ++n;
-    return n;
-  }
-
-  fs::path dir_;
-};
+using mesh567::verify::CliTest;
+using mesh567::verify::CommandResult;
+using mesh567::verify::slurp;
 
 const std::string kSample = std::string(MESH567_SOURCE_DIR) + "/app/sample/eight.off";
 
@@ -182,6 +130,27 @@ TEST_F(CliTest, SameInputSameOutputBytes) {
   ASSERT_EQ(run("remesh -q " + kSample + " -o " + b.string()).exit_code, 0);
   EXPECT_EQ(slurp(a), slurp(b));
   EXPECT_FALSE(slurp(a).empty());
+}
+
+TEST_F(CliTest, RepairLeavesAMeshWithoutDegeneraciesByteIdentical) {
+  // Every command that reads a mesh takes --repair; on a mesh without degenerate faces it changes nothing.
+  const fs::path plain = dir_ / "plain.off";
+  const fs::path repaired = dir_ / "repaired.off";
+  ASSERT_EQ(run("remesh -q " + kSample + " -o " + plain.string()).exit_code, 0);
+  ASSERT_EQ(run("remesh -q --repair " + kSample + " -o " + repaired.string()).exit_code, 0);
+  EXPECT_EQ(slurp(plain), slurp(repaired));
+  const CommandResult stats = run("stats --json --repair " + kSample);
+  ASSERT_EQ(stats.exit_code, 0) << stats.err;
+  const auto json = nlohmann::json::parse(stats.out);
+  EXPECT_EQ(json["repair"], (nlohmann::json{{"collapses", 0}, {"flips", 0}, {"faces_before", 634}, {"faces_after", 634},
+                                           {"max_distance", 0.0}}));
+  EXPECT_EQ(nlohmann::json::parse(run("stats --json " + kSample).out).count("repair"), 0u);
+  const fs::path features = dir_ / "features.ply";
+  const fs::path features_repaired = dir_ / "features_repaired.ply";
+  ASSERT_EQ(run("features " + kSample + " -o " + features.string()).exit_code, 0);
+  ASSERT_EQ(run("features --repair " + kSample + " -o " + features_repaired.string()).exit_code, 0);
+  EXPECT_EQ(slurp(features), slurp(features_repaired));
+  EXPECT_EQ(run("compare --repair " + kSample + " " + kSample).out, run("compare " + kSample + " " + kSample).out);
 }
 
 TEST_F(CliTest, CompareReportsDistanceAndQuality) {
