@@ -2,18 +2,25 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <tuple>
 
+#include "core/canonical_triangle.hpp"
+#include "core/decimation_rules.hpp"
 #include "core/numeric/face_geometry.hpp"
 #include "core/numeric/quadric.hpp"
+#include "core/numeric/quadric_floor.hpp"
 #include "core/numeric/surface_stars.hpp"
+#include "optimized/cached_valences.hpp"
 #include "optimized/check.hpp"
 #include "optimized/edge_queue.hpp"
+#include "optimized/parallel_for.hpp"
 
 namespace mesh567::optimized {
 namespace {
@@ -21,11 +28,7 @@ namespace {
 using numeric::Quadric;
 
 // Corners rotated so the smallest vertex index comes first, orientation kept (§0.3).
-std::array<Index, 3> canonical(Index a, Index b, Index c) {
-  if (a < b && a < c) return {a, b, c};
-  if (b < c) return {b, c, a};
-  return {c, a, b};
-}
+std::array<Index, 3> canonical(Index a, Index b, Index c) { return mesh567::canonical(std::array<Index, 3>{a, b, c}); }
 
 struct Placement {
   Vec3 position{};
@@ -40,11 +43,23 @@ struct Evaluation {
   Placement projected{};  // placement() before rule 5's fallback: what the queue keeps for the edge
 };
 
+// What the queue keeps for an edge. A *settled* edge's key is its exact key (cost, a, b); an *unsettled*
+// one was touched by an operation and not evaluated since: its key (floor, a, b) is a lower bound of the
+// exact key (§4.4; core/numeric/quadric_floor.hpp), and it is evaluated only when it reaches the top.
+struct Queued {
+  Placement projected{};
+  bool settled = false;
+  bool has_projection = false;  // projected is exact for the current endpoints (see Reuse)
+};
+
 // Whether evaluate may take an edge's projected placement from the queue. The queue's copy stays exact
 // while the edge is queued: only a collapse changes a position, quadric or correspondence, and it first
 // dequeues every edge of both endpoints; a flip keeps them all but gives its edge index new endpoints,
 // which the key's endpoints reveal.
 enum class Reuse : bool { kNo, kQueued };
+
+// Below this many vertices per range a thread costs more than it saves.
+constexpr std::size_t kMinVerticesPerThread = 16384;
 
 class Decimator {
  public:
@@ -54,54 +69,50 @@ class Decimator {
     quadrics_.resize(slots);
     correspondence_.assign(slots, 0);
     valence_.assign(slots, 0);
+    slack_.assign(slots, 0.0);
     region_mark_.assign(slots, 0);
-    for (Index v = 0; v < slots; ++v) {
-      if (!mesh_.vertex_live(v)) continue;
-      valence_[v] = static_cast<std::uint8_t>(mesh_.valence(v));
-      quadrics_[v] = initial_quadric(v);
-      correspondence_[v] = surface_.nearest_star_vertex(position(v));
-    }
-    std::vector<std::pair<Index, EdgeKey>> allowed;
-    std::vector<Placement> projected;
+    double reach = 0.0;
+    for (const Vec3& p : surface.positions()) reach = std::max({reach, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+    // Each vertex's start values depend on the mesh and S only (§0.4), so ranges of vertices run on
+    // threads of their own; the largest coordinate is a maximum, whatever the split.
+    const unsigned ranges = thread_count(options_.threads);
+    std::vector<double> range_reach(ranges, 0.0);
+    std::atomic<std::size_t> next_range{0};
+    parallel_for(slots, options_.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
+      double far = 0.0;
+      for (auto v = static_cast<Index>(begin); v < end; ++v) {
+        if (!mesh_.vertex_live(v)) continue;
+        valence_[v] = static_cast<std::uint8_t>(mesh_.valence(v));
+        quadrics_[v] = initial_quadric(v);
+        correspondence_[v] = surface_.nearest_star_vertex(position(v));
+        const Vec3& p = position(v);
+        far = std::max({far, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+      }
+      range_reach[next_range++] = far;
+    });
+    for (const double far : range_reach) reach = std::max(reach, far);
+    // Every placement is a vertex position or a point landed on a triangle of S: inside the box of both
+    // up to the closest-point formula's rounding, which the factor covers many times over.
+    coordinate_bound_ = reach * 1.001;
+    std::vector<std::pair<Index, EdgeKey>> candidates;
     for (Index e = 0; e < mesh_.edge_slots(); ++e) {
       if (!mesh_.edge_live(e)) continue;
-      const Evaluation evaluation = evaluate(e, Reuse::kNo);
-      if (!evaluation.allowed) continue;
-      allowed.emplace_back(e, key(e, evaluation));
-      projected.push_back(evaluation.projected);
+      const Index h = ascending(e);
+      if (valences_allow(h)) candidates.emplace_back(e, unsettled_key(mesh_.tail(h), mesh_.tip(h)));
     }
-    queue_.assign(std::move(allowed), std::move(projected));
+    std::vector<Queued> unsettled(candidates.size());
+    queue_.assign(std::move(candidates), std::move(unsettled));
   }
 
   DecimateResult run() {
-    DecimateResult result;
-    std::size_t faces = mesh_.live_faces();
-    result.faces_before = faces;
-    while (true) {
-      if (faces <= options_.target_faces) {
-        result.stop_reason = kTargetReached;
-        break;
-      }
-      if (!queue_.empty()) {
-        collapse_cheapest();
-        faces -= 2;
-        ++result.collapses;
-        if (options_.on_progress && result.collapses % kProgressInterval == 0) {
-          options_.on_progress(decimation_progress(result.faces_before, faces, options_.target_faces));
-        }
-        continue;
-      }
-      ++result.flip_passes;
-      const std::size_t flipped = flip_pass();
-      if (flipped == 0) {
-        result.stop_reason = kNoFlipPossible;
-        break;
-      }
-      result.flips += flipped;
-    }
-    result.faces_after = faces;
-    if (options_.on_progress) options_.on_progress(decimation_progress(result.faces_before, faces, options_.target_faces));
-    return result;
+    return run_collapse_loop(
+        mesh_.live_faces(), options_,
+        [&] {
+          const std::optional<Evaluation> cheapest = settle_top();
+          if (cheapest) collapse_cheapest(*cheapest);
+          return cheapest.has_value();
+        },
+        [&] { return flip_pass(); });
   }
 
  private:
@@ -109,7 +120,8 @@ class Decimator {
   const Vec3& position(Index v) const { return mesh_.position(v); }
 
   // §4.2: the face quadrics of v's faces summed in ascending order of their sorted corner triples.
-  Quadric initial_quadric(Index v) const {
+  // Also sets v's slack (quadric_floor.hpp).
+  Quadric initial_quadric(Index v) {
     std::array<std::pair<std::array<Index, 3>, Quadric>, 8> faces{};
     std::size_t count = 0;
     const Index start = mesh_.out(v);
@@ -124,7 +136,12 @@ class Decimator {
     std::sort(faces.begin(), faces.begin() + static_cast<std::ptrdiff_t>(count),
               [](const auto& l, const auto& r) { return l.first < r.first; });
     Quadric sum;
-    for (std::size_t i = 0; i < count; ++i) sum = sum + faces[i].second;
+    double face_entries = 0.0;
+    for (std::size_t i = 0; i < count; ++i) {
+      sum = sum + faces[i].second;
+      face_entries += numeric::max_abs_entry(faces[i].second);
+    }
+    slack_[v] = numeric::summed_slack(face_entries);
     return sum;
   }
 
@@ -143,32 +160,12 @@ class Decimator {
   Placement placement(Index a, Index b, const Quadric& q) const {
     const Placement at_a{position(a), correspondence_[a], false};
     const Placement at_b{position(b), correspondence_[b], true};
-    if (pinned(a) && pinned(b)) return numeric::evaluate(q, at_b.position) < numeric::evaluate(q, at_a.position) ? at_b : at_a;
+    if (pinned(a) && pinned(b)) return slide_lands_on_b(q, at_a.position, at_b.position) ? at_b : at_a;
     if (pinned(a)) return at_a;
     if (pinned(b)) return at_b;
     const numeric::SurfaceStars::Landing landing =
-        surface_.land(unprojected_target(a, b, q), correspondence_[a], correspondence_[b]);
+        surface_.land(unprojected_target(q, position(a), position(b)), correspondence_[a], correspondence_[b]);
     return {landing.point, landing.correspondence};
-  }
-
-  Vec3 unprojected_target(Index a, Index b, const Quadric& q) const {
-    const Vec3 pa = position(a);
-    const Vec3 pb = position(b);
-    const Vec3 mid = (pa + pb) * 0.5;
-    if (const std::optional<Vec3> best = numeric::optimum(q)) {
-      if (squared_norm(*best - mid) <= squared_norm(pb - pa)) return *best;
-    }
-    const std::array<Vec3, 3> candidates{pa, pb, mid};
-    Vec3 chosen = candidates[0];
-    double chosen_error = numeric::evaluate(q, chosen);
-    for (std::size_t i = 1; i < candidates.size(); ++i) {
-      const double error = numeric::evaluate(q, candidates[i]);
-      if (error < chosen_error) {
-        chosen = candidates[i];
-        chosen_error = error;
-      }
-    }
-    return chosen;
   }
 
   // A vertex's neighbours in orientation order: its faces are (v, ring[k], ring[k + 1 mod n]).
@@ -226,17 +223,24 @@ class Decimator {
     return common;
   }
 
-  // §4.3 rule 3: the crease slide test for an edge between two pinned vertices.
-  bool slides(Index a, Index b, const Quadric& q) const {
-    if (!(options_.slide_tolerance > 0.0)) return false;
-    const double error = std::min(numeric::evaluate(q, position(a)), numeric::evaluate(q, position(b)));
-    return error <= options_.slide_tolerance * squared_norm(position(b) - position(a));
+  const Placement* queued_placement(Index e, Index a, Index b) const {
+    if (!queue_.contains(e) || !queue_.value(e).has_projection) return nullptr;
+    const EdgeKey& queued = queue_.key(e);
+    return queued.a == a && queued.b == b ? &queue_.value(e).projected : nullptr;
   }
 
-  const Placement* queued_placement(Index e, Index a, Index b) const {
-    if (!queue_.contains(e)) return nullptr;
-    const EdgeKey& queued = queue_.key(e);
-    return queued.a == a && queued.b == b ? &queue_.value(e) : nullptr;
+  // §4.3 rules 1-2 for the edge of h = a -> b, a < b.
+  bool valences_allow(Index h) const {
+    return collapse_valences_allowed(valence_[mesh_.tail(h)], valence_[mesh_.tip(h)], valence_[mesh_.opposite(h)],
+                                     valence_[mesh_.opposite(HalfEdgeMesh::twin(h))]);
+  }
+
+  // A lower bound of the key evaluate() would give edge (a, b), a < b, if allowed: its cost is
+  // Q(p) + w|P(b) - P(a)|², rounded, and Q(p) >= -floor at any placement p.
+  EdgeKey unsettled_key(Index a, Index b) const {
+    return {length_term(position(a), position(b), options_.length_weight) -
+                numeric::floor_of_sum(slack_[a], slack_[b], coordinate_bound_),
+            a, b};
   }
 
   Evaluation evaluate(Index e, Reuse reuse = Reuse::kQueued) {
@@ -244,40 +248,72 @@ class Decimator {
     const Index h = ascending(e);
     const Index a = mesh_.tail(h);
     const Index b = mesh_.tip(h);
-    const int merged = valence_[a] + valence_[b] - 4;
-    if (merged < 5 || merged > 7) return result;
-    if (valence_[mesh_.opposite(h)] < 6 || valence_[mesh_.opposite(HalfEdgeMesh::twin(h))] < 6) return result;
+    if (!valences_allow(h)) return result;
     const Ring ring_a = ring_of(a);
     const Ring ring_b = ring_of(b);
     if (common_neighbours(ring_a, ring_b) != 2) return result;
     const Quadric q = quadrics_[a] + quadrics_[b];
-    if (pinned(a) && pinned(b) && !slides(a, b, q)) return result;
+    if (pinned(a) && pinned(b) && !crease_slides(q, position(a), position(b), options_.slide_tolerance)) return result;
     const Placement* queued = reuse == Reuse::kQueued ? queued_placement(e, a, b) : nullptr;
     result.projected = queued != nullptr ? *queued : placement(a, b, q);
-    result.placement = result.projected;
-    if (!geometry_ok(a, ring_a, b, ring_b, result.placement.position)) {
-      if (pinned(a) || pinned(b)) return result;
-      const Placement at_a{position(a), correspondence_[a], false};
-      const Placement at_b{position(b), correspondence_[b], false};
-      if (geometry_ok(a, ring_a, b, ring_b, at_a.position)) {
-        result.placement = at_a;
-      } else if (geometry_ok(a, ring_a, b, ring_b, at_b.position)) {
-        result.placement = at_b;
-      } else {
-        return result;
-      }
-    }
+    const Placement at_a{position(a), correspondence_[a], false};
+    const Placement at_b{position(b), correspondence_[b], false};
+    const std::optional<Placement> chosen =
+        choose_placement(result.projected, at_a, at_b, pinned(a) || pinned(b),
+                         [&](const Vec3& p) { return geometry_ok(a, ring_a, b, ring_b, p); });
+    if (!chosen) return result;
     result.allowed = true;
-    result.cost = numeric::evaluate(q, result.placement.position) + options_.length_weight * squared_norm(position(b) - position(a));
+    result.placement = *chosen;
+    result.cost = collapse_cost(q, result.placement.position, position(a), position(b), options_.length_weight);
     return result;
   }
 
   void store(Index e, const Evaluation& evaluation) {
     if (evaluation.allowed) {
-      queue_.set(e, key(e, evaluation), evaluation.projected);
+      queue_.set(e, key(e, evaluation), Queued{evaluation.projected, true, true});
     } else {
       queue_.erase(e);
     }
+  }
+
+  // After an operation that may have changed e's admissibility or cost: out of the queue if its
+  // valences forbid it, else queued unsettled, keeping a projected placement that is still exact.
+  void unsettle(Index e) {
+    const Index h = ascending(e);
+    if (!valences_allow(h)) {
+      queue_.erase(e);
+      return;
+    }
+    const Index a = mesh_.tail(h);
+    const Index b = mesh_.tip(h);
+    Queued queued;
+    if (const Placement* kept = queued_placement(e, a, b)) {
+      queued.projected = *kept;
+      queued.has_projection = true;
+    }
+    queue_.set(e, unsettled_key(a, b), queued);
+  }
+
+  // Evaluates unsettled edges from the top until a settled one is on top: that is the allowed edge of
+  // smallest exact key, since every other allowed edge is queued with its exact key or a lower bound
+  // of it. Returns its evaluation, or nothing when no edge is allowed.
+  std::optional<Evaluation> settle_top() {
+    std::optional<Evaluation> settled_now;
+    Index settled_edge = kInvalid;
+    while (!queue_.empty()) {
+      const Index e = queue_.top();
+      if (queue_.value(e).settled) {
+        if (e == settled_edge) return settled_now;
+        return evaluate(e);
+      }
+      const Evaluation evaluation = evaluate(e);
+      store(e, evaluation);
+      if (evaluation.allowed) {
+        settled_now = evaluation;
+        settled_edge = e;
+      }
+    }
+    return std::nullopt;
   }
 
   void begin_region() {
@@ -299,8 +335,7 @@ class Decimator {
   // neighbours changed) that has no endpoint in the region. The reference re-evaluates a superset (every
   // edge with an endpoint in the closed neighbourhood of all changed vertices); the edges left out
   // depend on nothing that changed, which check_invariants verifies after every operation.
-  template <std::size_t N>
-  void collect_near(const std::array<Index, N>& opposite_of) {
+  void collect_near(std::span<const Index> opposite_of) {
     near_.clear();
     for (const Index v : region_) {
       const Index start = mesh_.out(v);
@@ -328,7 +363,9 @@ class Decimator {
   }
 
   // After a collapse into s with opposite vertices u1, u2: the closed neighbourhood of s (valences,
-  // neighbour sets, the position of s) and the edges opposite u1 and u2 (their valences).
+  // neighbour sets, the position of s) and the edges opposite u1 or u2 where that vertex's valence is
+  // now 5. An edge opposite u with no endpoint in N[s] depends on u only through rule 2, d(u) >= 6, and
+  // d(u) just fell by one: from 7 nothing changes, from 6 the edge is forbidden now.
   void collect_after_collapse(Index s, Index u1, Index u2) {
     begin_region();
     add_to_region(s);
@@ -338,7 +375,12 @@ class Decimator {
       add_to_region(mesh_.tip(g));
       g = mesh_.rotate(g);
     } while (g != start);
-    collect_near(std::array<Index, 2>{u1, u2});
+    std::array<Index, 2> fell_to_five{};
+    std::size_t count = 0;
+    for (const Index u : {u1, u2}) {
+      if (valence_[u] < 6) fell_to_five[count++] = u;
+    }
+    collect_near(std::span<const Index>(fell_to_five.data(), count));
   }
 
   // Around a flip of (x, y) into (o1, o2): the four vertices (valences, neighbours, faces) and the edges
@@ -358,19 +400,19 @@ class Decimator {
     } while (g != start);
   }
 
-  void collapse_cheapest() {
+  void collapse_cheapest(const Evaluation& evaluation) {
     const Index e = queue_.top();
     const Index h = ascending(e);
     const Index a = mesh_.tail(h);
     const Index b = mesh_.tip(h);
     const Index u1 = mesh_.opposite(h);
     const Index u2 = mesh_.opposite(HalfEdgeMesh::twin(h));
-    const Evaluation evaluation = evaluate(e);
     const Index survivor = evaluation.placement.keeps_b ? b : a;
     dequeue_around(a);
     dequeue_around(b);
     const int merged = valence_[a] + valence_[b] - 4;
     quadrics_[survivor] = quadrics_[a] + quadrics_[b];
+    slack_[survivor] = numeric::merged_slack(slack_[a], slack_[b], quadrics_[survivor]);
     mesh_.collapse(survivor == a ? HalfEdgeMesh::twin(h) : h);
     mesh_.set_position(survivor, evaluation.placement.position);
     correspondence_[survivor] = evaluation.placement.correspondence;
@@ -378,7 +420,7 @@ class Decimator {
     --valence_[u1];
     --valence_[u2];
     collect_after_collapse(survivor, u1, u2);
-    for (const Index near : near_) store(near, evaluate(near));
+    for (const Index near : near_) unsettle(near);
     if (options_.check_invariants) check("collapse");
   }
 
@@ -394,8 +436,7 @@ class Decimator {
     const Index y = mesh_.tip(h);
     const Index o1 = mesh_.opposite(h);
     const Index o2 = mesh_.opposite(t);
-    if (valence_[x] < 6 || valence_[y] < 6) return false;
-    if (valence_[o1] > 6 || valence_[o2] > 6) return false;
+    if (!flip_valences_allowed(valence_[x], valence_[y], valence_[o1], valence_[o2])) return false;
     if (mesh_.find_halfedge(o1, o2) != kInvalid) return false;
     const Vec3 n1 = face_normal(h);
     const Vec3 n2 = face_normal(t);
@@ -413,11 +454,7 @@ class Decimator {
                                      face_normal(HalfEdgeMesh::twin(mesh_.prev(h))),
                                      face_normal(HalfEdgeMesh::twin(mesh_.next(t))),
                                      face_normal(HalfEdgeMesh::twin(mesh_.prev(t)))};
-    for (const Vec3& n : around) {
-      if (n == Vec3{}) return false;
-      if (!(dot(n, n1) >= options_.flip_flatness) || !(dot(n, n2) >= options_.flip_flatness)) return false;
-    }
-    return true;
+    return flat_enough(around, n1, n2, options_.flip_flatness);
   }
 
   void flip_valences(Index x, Index y, Index o1, Index o2) {
@@ -488,21 +525,24 @@ class Decimator {
   void check(const char* after) {
     const std::string where = std::string("decimate: after a ") + after + ": ";
     if (const std::string problem = mesh_.validate(); !problem.empty()) throw std::logic_error(where + problem);
-    for (Index v = 0; v < mesh_.vertex_slots(); ++v) {
-      if (!mesh_.vertex_live(v)) continue;
-      const Index valence = mesh_.valence(v);
-      if (valence != valence_[v] || valence < 5 || valence > 7) {
-        throw std::logic_error(where + "vertex " + std::to_string(v) + " has valence " + std::to_string(valence));
-      }
+    if (const std::string problem = cached_valence_problem(mesh_, valence_); !problem.empty()) {
+      throw std::logic_error(where + problem);
     }
     for (Index e = 0; e < mesh_.edge_slots(); ++e) {
       if (!mesh_.edge_live(e)) continue;
       const Evaluation fresh = evaluate(e, Reuse::kNo);
-      const bool queued = queue_.contains(e);
-      if (fresh.allowed != queued || (queued && (fresh.cost != queue_.key(e).cost ||
-                                                 !same_bits(fresh.projected, queue_.value(e))))) {
-        throw std::logic_error(where + "stale cache for edge " + std::to_string(e));
+      if (!queue_.contains(e)) {
+        if (fresh.allowed) throw std::logic_error(where + "allowed edge " + std::to_string(e) + " not queued");
+        continue;
       }
+      const Queued& queued = queue_.value(e);
+      const EdgeKey& key = queue_.key(e);
+      const Index h = ascending(e);
+      const bool stale = key.a != mesh_.tail(h) || key.b != mesh_.tip(h) ||
+                         (queued.settled && (!fresh.allowed || fresh.cost != key.cost)) ||
+                         (fresh.allowed && !(key.cost <= fresh.cost)) ||
+                         (fresh.allowed && queued.has_projection && !same_bits(fresh.projected, queued.projected));
+      if (stale) throw std::logic_error(where + "stale cache for edge " + std::to_string(e));
     }
   }
 
@@ -512,7 +552,9 @@ class Decimator {
   std::vector<Quadric> quadrics_;
   std::vector<VertexIndex> correspondence_;
   std::vector<std::uint8_t> valence_;  // 5..7 throughout, 8 at most for a moment
-  EdgeQueue<Placement> queue_;
+  std::vector<double> slack_;          // per vertex: its quadric's slack (quadric_floor.hpp)
+  double coordinate_bound_ = 0.0;      // bounds every coordinate of every placement
+  EdgeQueue<Queued> queue_;
   std::vector<Index> region_mark_;  // per vertex: region_stamp_ when in region_
   Index region_stamp_ = 0;
   std::vector<Index> region_;
@@ -523,11 +565,7 @@ class Decimator {
 }  // namespace
 
 DecimateResult decimate(HalfEdgeMesh& mesh, const DecimateOptions& options) {
-  if (!std::isfinite(options.flip_flatness) || !std::isfinite(options.length_weight) || options.length_weight < 0.0 ||
-      !std::isfinite(options.slide_tolerance) || options.slide_tolerance < 0.0) {
-    throw std::invalid_argument(
-        "decimate: flip_flatness must be finite, length_weight and slide_tolerance finite and >= 0");
-  }
+  check_decimate_options(options);
   for (Index v = 0; v < mesh.vertex_slots(); ++v) {
     if (!mesh.vertex_live(v)) continue;
     const Index valence = mesh.valence(v);
