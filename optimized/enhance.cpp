@@ -14,7 +14,7 @@
 #include "core/numeric/star_landing.hpp"
 #include "core/numeric/surface_normals.hpp"
 #include "core/numeric/surface_stars.hpp"
-#include "core/numeric/tangential_step.hpp"
+#include "core/phases/relaxation.hpp"
 #include "optimized/parallel_for.hpp"
 
 namespace mesh567::optimized {
@@ -32,7 +32,7 @@ double worst_cosine(const HalfEdgeMesh& mesh, Index v, const Vec3& x, const std:
   do {
     Triangle t{v, mesh.tip(h), mesh.opposite(h)};
     h = mesh.rotate(h);
-    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    t = canonical(t);
     const auto at = [&](Index w) -> const Vec3& { return w == v ? x : current[w]; };
     worst = std::max(worst, numeric::largest_cosine(at(t[0]), at(t[1]), at(t[2])));
   } while (h != first);
@@ -48,7 +48,7 @@ bool is_safe(const HalfEdgeMesh& mesh, Index v, const Vec3& x, VertexIndex k, co
   do {
     Triangle t{v, mesh.tip(h), mesh.opposite(h)};
     h = mesh.rotate(h);
-    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    t = canonical(t);
     std::array<Vec3, 3> after{};
     for (std::size_t i = 0; i < 3; ++i) after[i] = t[i] == v ? x : current[t[i]];
     if (numeric::is_degenerate(after[0], after[1], after[2])) return false;
@@ -225,12 +225,8 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
           ring.push_back(mesh.tip(h));
           h = mesh.rotate(h);
         } while (h != first);
-        std::sort(ring.begin(), ring.end());
-        Vec3 sum{};
-        for (const Index w : ring) sum = sum + start[w];
-        const Vec3 centroid = sum / static_cast<double>(ring.size());
-        const Vec3 relaxed = numeric::tangential_step(start[v], centroid, normals[correspondence[v]], options.speed);
-        const numeric::StarLanding landing = numeric::land_on_star(stars, relaxed, correspondence[v]);
+        const numeric::StarLanding landing = relaxation_proposal(ring, start, v, correspondence[v],
+                                                                 normals[correspondence[v]], stars, options.speed);
         proposed[v] = landing.point;
         proposed_correspondence[v] = landing.corner;
       }

@@ -13,7 +13,7 @@
 #include "core/numeric/star_landing.hpp"
 #include "core/numeric/surface_normals.hpp"
 #include "core/numeric/surface_stars.hpp"
-#include "core/numeric/tangential_step.hpp"
+#include "core/phases/relaxation.hpp"
 
 namespace mesh567::reference {
 namespace {
@@ -183,12 +183,8 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
       if (fixed[i]) continue;
       ring.clear();
       for (const VH w : mesh.vv_range(v)) ring.push_back(static_cast<VertexIndex>(w.idx()));
-      std::sort(ring.begin(), ring.end());
-      Vec3 sum{};
-      for (const VertexIndex w : ring) sum = sum + start[w];
-      const Vec3 centroid = sum / static_cast<double>(ring.size());
-      const Vec3 relaxed = numeric::tangential_step(start[i], centroid, normals[correspondence[i]], options.speed);
-      const numeric::StarLanding landing = numeric::land_on_star(stars, relaxed, correspondence[i]);
+      const numeric::StarLanding landing = relaxation_proposal(ring, start, static_cast<VertexIndex>(i), correspondence[i],
+                                                               normals[correspondence[i]], stars, options.speed);
       proposed[i] = landing.point;
       proposed_correspondence[i] = landing.corner;
     }

@@ -104,7 +104,12 @@ def test_remeshing_releases_the_gil():
     # While one thread remeshes, another keeps running Python code, which needs the GIL: it records the
     # times it ran, and some must fall well inside the call (a thread holding the GIL would block it).
     V, F = mesh567.read(SAMPLE)
-    V, F, _ = mesh567.remesh(V, F, decimate=False, enhance=False)  # a bigger input, about 5700 faces
+    V, F, _ = mesh567.remesh(V, F, decimate=False, enhance=False)  # about 5700 faces
+    # Eight disjoint copies (components are allowed), so that the call lasts well beyond the margins below
+    # on a fast idle machine too (one copy took 60 ms on an idle CI machine).
+    width = 2.0 * float(np.ptp(V, axis=0).max())
+    V = np.concatenate([V + np.array([width * k, 0.0, 0.0]) for k in range(8)])
+    F = np.concatenate([F + k * (len(V) // 8) for k in range(8)])
     ticks = []
     done = threading.Event()
 
