@@ -188,8 +188,9 @@ class Decimator {
     if (pinned(a) && pinned(b) && !crease_slides(q, position(a), position(b), options_.slide_tolerance)) return result;
     const Placement at_a{position(a), correspondence_[at(a.idx())], false};
     const Placement at_b{position(b), correspondence_[at(b.idx())], false};
-    const std::optional<Placement> chosen = choose_placement(placement(a, b, q), at_a, at_b, pinned(a) || pinned(b),
-                                                             [&](const Vec3& p) { return geometry_ok(a, b, p); });
+    // Named copies: clang 14 cannot capture structured bindings.
+    const auto safe = [&, a = a, b = b](const Vec3& p) { return geometry_ok(a, b, p); };
+    const std::optional<Placement> chosen = choose_placement(placement(a, b, q), at_a, at_b, pinned(a) || pinned(b), safe);
     if (!chosen) return result;
     result.allowed = true;
     result.placement = *chosen;
