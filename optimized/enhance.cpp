@@ -24,18 +24,28 @@ namespace {
 // correspondence a few, starting a thread a few tens.
 constexpr std::size_t kMinVerticesPerThread = 256;
 
-// The worst shape (largest_cosine, §0.3) of the faces around v with v at x and the others at `current`.
-double worst_cosine(const HalfEdgeMesh& mesh, Index v, const Vec3& x, const std::vector<Vec3>& current) {
-  double worst = 0.0;
+// Calls `visit` with the canonical corners (§0.3) of each face around v until it returns false; true when
+// it never did.
+template <class Visit>
+bool all_faces_around(const HalfEdgeMesh& mesh, Index v, Visit visit) {
   const Index first = mesh.out(v);
   Index h = first;
   do {
-    Triangle t{v, mesh.tip(h), mesh.opposite(h)};
+    const Triangle t = canonical(Triangle{v, mesh.tip(h), mesh.opposite(h)});
     h = mesh.rotate(h);
-    t = canonical(t);
-    const auto at = [&](Index w) -> const Vec3& { return w == v ? x : current[w]; };
-    worst = std::max(worst, numeric::largest_cosine(at(t[0]), at(t[1]), at(t[2])));
+    if (!visit(t)) return false;
   } while (h != first);
+  return true;
+}
+
+// The worst shape (largest_cosine, §0.3) of the faces around v with v at x and the others at `current`.
+double worst_cosine(const HalfEdgeMesh& mesh, Index v, const Vec3& x, const std::vector<Vec3>& current) {
+  double worst = 0.0;
+  const auto at = [&](Index w) -> const Vec3& { return w == v ? x : current[w]; };
+  all_faces_around(mesh, v, [&](const Triangle& t) {
+    worst = std::max(worst, numeric::largest_cosine(at(t[0]), at(t[1]), at(t[2])));
+    return true;
+  });
   return worst;
 }
 
@@ -43,24 +53,18 @@ double worst_cosine(const HalfEdgeMesh& mesh, Index v, const Vec3& x, const std:
 // `current` and `correspondence`, is not degenerate and stays upright if it was.
 bool is_safe(const HalfEdgeMesh& mesh, Index v, const Vec3& x, VertexIndex k, const std::vector<Vec3>& current,
              const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals) {
-  const Index first = mesh.out(v);
-  Index h = first;
-  do {
-    Triangle t{v, mesh.tip(h), mesh.opposite(h)};
-    h = mesh.rotate(h);
-    t = canonical(t);
+  return all_faces_around(mesh, v, [&](const Triangle& t) {
     std::array<Vec3, 3> after{};
     for (std::size_t i = 0; i < 3; ++i) after[i] = t[i] == v ? x : current[t[i]];
     if (numeric::is_degenerate(after[0], after[1], after[2])) return false;
     const Vec3 direction_before =
         (normals[correspondence[t[0]]] + normals[correspondence[t[1]]]) + normals[correspondence[t[2]]];
-    if (!numeric::faces_along(current[t[0]], current[t[1]], current[t[2]], direction_before)) continue;
+    if (!numeric::faces_along(current[t[0]], current[t[1]], current[t[2]], direction_before)) return true;
     std::array<Vec3, 3> corner_normal{};
     for (std::size_t i = 0; i < 3; ++i) corner_normal[i] = normals[t[i] == v ? k : correspondence[t[i]]];
     const Vec3 direction_after = (corner_normal[0] + corner_normal[1]) + corner_normal[2];
-    if (!numeric::faces_along(after[0], after[1], after[2], direction_after)) return false;
-  } while (h != first);
-  return true;
+    return numeric::faces_along(after[0], after[1], after[2], direction_after);
+  });
 }
 
 // The flip passes (§5.5.1) of one enhancement: run() makes one under the current positions and
