@@ -20,6 +20,17 @@ namespace mesh567::optimized {
 //! Blocks at least this large are worth huge pages: they span whole 2 MiB pages.
 inline constexpr std::size_t kHugePageWorthyBytes = std::size_t{4} << 20U;
 
+//! The whole 2 MiB pages inside the block [start, start + bytes), as addresses [begin, end); empty
+//! (end <= begin) when the block spans none. Advice beyond the block would reach memory it does not own.
+struct HugePageSpan {
+  std::uintptr_t begin;
+  std::uintptr_t end;
+};
+inline HugePageSpan huge_pages_inside(std::uintptr_t start, std::size_t bytes) {
+  constexpr std::uintptr_t kHugePage = std::uintptr_t{1} << 21U;
+  return {(start + kHugePage - 1) & ~(kHugePage - 1), (start + bytes) & ~(kHugePage - 1)};
+}
+
 //! Asks the kernel (Linux transparent huge pages, "madvise" mode) to back the whole 2 MiB pages inside
 //! [data, data + bytes) with huge pages, before they are first touched. Touching fresh memory costs one
 //! page fault per page, and a page fault costs far more than writing 4 KiB (a lot more again under
@@ -29,11 +40,10 @@ inline constexpr std::size_t kHugePageWorthyBytes = std::size_t{4} << 20U;
 inline void advise_huge_pages([[maybe_unused]] const void* data, [[maybe_unused]] std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   if (bytes < kHugePageWorthyBytes) return;
-  constexpr std::uintptr_t kHugePage = std::uintptr_t{1} << 21U;
-  const auto start = reinterpret_cast<std::uintptr_t>(data);
-  const std::uintptr_t begin = (start + kHugePage - 1) & ~(kHugePage - 1);
-  const std::uintptr_t end = (start + bytes) & ~(kHugePage - 1);
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // NOLINT: advice only
+  const HugePageSpan span = huge_pages_inside(reinterpret_cast<std::uintptr_t>(data), bytes);
+  if (span.end > span.begin) {
+    madvise(reinterpret_cast<void*>(span.begin), span.end - span.begin, MADV_HUGEPAGE);  // NOLINT: advice only
+  }
 #endif
 }
 
