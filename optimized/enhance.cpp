@@ -14,6 +14,7 @@
 #include "core/numeric/star_landing.hpp"
 #include "core/numeric/surface_normals.hpp"
 #include "core/numeric/surface_stars.hpp"
+#include "core/phases/acceptance.hpp"
 #include "core/phases/relaxation.hpp"
 #include "optimized/parallel_for.hpp"
 
@@ -239,17 +240,14 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
     accepted = start;
     for (Index v = 0; v < slots; ++v) {
       if (!mesh.vertex_live(v) || fixed[v]) continue;
-      if (is_safe(mesh, v, proposed[v], proposed_correspondence[v], accepted, correspondence, normals) &&
-          worst_cosine(mesh, v, proposed[v], accepted) <= worst_cosine(mesh, v, accepted[v], accepted)) {
-        accepted[v] = proposed[v];
-        correspondence[v] = proposed_correspondence[v];
-        continue;
-      }
-      const numeric::StarLanding fallback = numeric::land_on_star(stars, accepted[v], correspondence[v]);
-      if (is_safe(mesh, v, fallback.point, fallback.corner, accepted, correspondence, normals)) {
-        accepted[v] = fallback.point;
-        correspondence[v] = fallback.corner;
-      } else {
+      const auto safe = [&](const Vec3& x, VertexIndex k) {
+        return is_safe(mesh, v, x, k, accepted, correspondence, normals);
+      };
+      const auto keeps_angles = [&](const Vec3& x) {
+        return worst_cosine(mesh, v, x, accepted) <= worst_cosine(mesh, v, accepted[v], accepted);
+      };
+      if (!accept_move(stars, proposed[v], proposed_correspondence[v], accepted[v], correspondence[v], safe,
+                       keeps_angles)) {
         ++result.rejected_moves;
       }
     }

@@ -13,6 +13,7 @@
 #include "core/numeric/star_landing.hpp"
 #include "core/numeric/surface_normals.hpp"
 #include "core/numeric/surface_stars.hpp"
+#include "core/phases/acceptance.hpp"
 #include "core/phases/relaxation.hpp"
 
 namespace mesh567::reference {
@@ -193,20 +194,14 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
     for (const VH v : mesh.vertices()) {
       const std::size_t i = static_cast<std::size_t>(v.idx());
       if (fixed[i]) continue;
-      // The relaxed move must also keep the star's smallest angle (5.5.2); the fallback below need not.
-      if (is_safe(mesh, v, proposed[i], proposed_correspondence[i], accepted, correspondence, normals) &&
-          worst_cosine(mesh, v, proposed[i], accepted) <= worst_cosine(mesh, v, accepted[i], accepted)) {
-        accepted[i] = proposed[i];
-        correspondence[i] = proposed_correspondence[i];
-        continue;
-      }
-      // Staying on the surface where the vertex already is: for a vertex that an earlier move put on the
-      // input this is nearly no move, so the guard rarely has to leave it where it was.
-      const numeric::StarLanding fallback = numeric::land_on_star(stars, accepted[i], correspondence[i]);
-      if (is_safe(mesh, v, fallback.point, fallback.corner, accepted, correspondence, normals)) {
-        accepted[i] = fallback.point;
-        correspondence[i] = fallback.corner;
-      } else {
+      const auto safe = [&](const Vec3& x, VertexIndex k) {
+        return is_safe(mesh, v, x, k, accepted, correspondence, normals);
+      };
+      const auto keeps_angles = [&](const Vec3& x) {
+        return worst_cosine(mesh, v, x, accepted) <= worst_cosine(mesh, v, accepted[i], accepted);
+      };
+      if (!accept_move(stars, proposed[i], proposed_correspondence[i], accepted[i], correspondence[i], safe,
+                       keeps_angles)) {
         ++result.rejected_moves;
       }
     }

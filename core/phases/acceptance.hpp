@@ -1,0 +1,31 @@
+#pragma once
+//! Enhancement's decision for one vertex in the acceptance pass (ALGORITHM.md §5.5.2), written once for
+//! both implementations: the order of the candidates lives here, the tests on the mesh in the callers.
+
+#include "core/numeric/star_landing.hpp"
+#include "core/numeric/surface_stars.hpp"
+#include "core/vec3.hpp"
+
+namespace mesh567 {
+
+//! Moves a vertex at `position` with `correspondence` to `proposal` when `is_safe(point, corner)` and
+//! `keeps_angles(point)` hold for it; otherwise to the landing of `position` on the star of
+//! `correspondence` when that is safe (no angle test: for a vertex on the surface this is no move).
+//! Returns false, leaving both unchanged, when neither candidate is safe (a rejected move). The callables
+//! see `position` and `correspondence` unchanged.
+template <class IsSafe, class KeepsAngles>
+bool accept_move(const numeric::SurfaceStars& stars, const Vec3& proposed_point, VertexIndex proposed_corner,
+                 Vec3& position, VertexIndex& correspondence, IsSafe is_safe, KeepsAngles keeps_angles) {
+  if (is_safe(proposed_point, proposed_corner) && keeps_angles(proposed_point)) {
+    position = proposed_point;
+    correspondence = proposed_corner;
+    return true;
+  }
+  const numeric::StarLanding projection = numeric::land_on_star(stars, position, correspondence);
+  if (!is_safe(projection.point, projection.corner)) return false;
+  position = projection.point;
+  correspondence = projection.corner;
+  return true;
+}
+
+}  // namespace mesh567
