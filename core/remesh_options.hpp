@@ -38,7 +38,7 @@ struct RemeshOptions {
   //! Enhancement: an input vertex is a feature when two of its faces' normals have a dot product below this.
   double rigidity = 0.15;
   //! Enhancement: Laplacian step as a fraction of the way to the neighbours' centroid.
-  double smooth_speed = 0.3;
+  double smooth_speed = 0.5;
   //! Enhancement: number of relax-and-project iterations.
   int iterations = 10;
   //! Threads for the steps of optimized::remesh that run in parallel (building the 1-to-9 subdivision,

@@ -16,6 +16,7 @@
 #include "core/numeric/surface_stars.hpp"
 #include "core/phases/acceptance.hpp"
 #include "core/phases/relaxation.hpp"
+#include "core/phases/valence_deviation.hpp"
 #include "optimized/parallel_for.hpp"
 
 namespace mesh567::optimized {
@@ -158,9 +159,12 @@ class FlipPass {
     if (numeric::is_degenerate(g1.p[0], g1.p[1], g1.p[2]) || numeric::is_degenerate(g2.p[0], g2.p[1], g2.p[2])) {
       return false;
     }
-    // Most edges of a relaxed mesh fail the shape rule, so it is tested first (only the conjunction of
-    // the rules matters).
-    if (!(std::max(shape(g1), shape(g2)) < std::max(shape(f1), shape(f2)))) return false;
+    // Most edges of a relaxed mesh fail rule 6, so it is tested first (only the conjunction of the rules
+    // matters).
+    if (!(std::max(shape(g1), shape(g2)) < std::max(shape(f1), shape(f2))) &&
+        !flip_lowers_valence_deviation(valence_[x], valence_[y], valence_[o1], valence_[o2])) {
+      return false;
+    }
     const Vec3 n1 = normal(f1), n2 = normal(f2), m1 = normal(g1), m2 = normal(g2);
     if (!(dot(n1, n2) >= flatness_)) return false;
     for (const Vec3& m : {m1, m2}) {

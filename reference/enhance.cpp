@@ -15,6 +15,7 @@
 #include "core/numeric/surface_stars.hpp"
 #include "core/phases/acceptance.hpp"
 #include "core/phases/relaxation.hpp"
+#include "core/phases/valence_deviation.hpp"
 
 namespace mesh567::reference {
 namespace {
@@ -108,7 +109,8 @@ bool flip_improves(const Mesh& mesh, VertexIndex x, VertexIndex y, VertexIndex o
   if (!upright(mesh, {o2, y, o1}, correspondence, normals) || !upright(mesh, {o1, x, o2}, correspondence, normals)) {
     return false;
   }
-  return std::max(g1.largest_cosine, g2.largest_cosine) < std::max(f1.largest_cosine, f2.largest_cosine);
+  return std::max(g1.largest_cosine, g2.largest_cosine) < std::max(f1.largest_cosine, f2.largest_cosine) ||
+         flip_lowers_valence_deviation(valence(x), valence(y), valence(o1), valence(o2));
 }
 
 //! One flip pass (ALGORITHM.md 5.5.1): the vertex pairs that are edges at its start, ascending by

@@ -10,7 +10,7 @@ namespace mesh567 {
 struct EnhanceOptions {
   //! Each relaxation moves a vertex this fraction of the way to its neighbours' centroid, within the plane
   //! normal to the input surface at the vertex's correspondence.
-  double speed = 0.3;
+  double speed = 0.5;
   //! Number of flip-then-relax iterations; one more flip pass follows the last (ALGORITHM.md 5.5).
   int iterations = 10;
   //! A flip needs the unit normals of its two faces, and of the two faces it makes against each of them,

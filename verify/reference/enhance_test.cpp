@@ -133,6 +133,7 @@ struct Recomputed {
   std::vector<std::vector<Triangle>> moved_on;  // the faces while each iteration's moves were accepted
   std::size_t rejected_moves = 0;
   std::size_t flips = 0;
+  std::size_t regularity_only_flips = 0;  // flips that rule 6 allows by the valences only
   std::vector<std::size_t> reversed;
 };
 
@@ -257,6 +258,7 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
     c[v] = correspondence;
     return ok;
   };
+  std::size_t regularity_only_flips = 0;
   // 5.5.1 on the directed-edge map.
   const auto flip_pass = [&](const std::vector<Vec3>& p) {
     std::vector<std::pair<VertexIndex, VertexIndex>> pairs;
@@ -291,7 +293,16 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
         continue;
       }
       if (!upright(faces[2], p) || !upright(faces[3], p)) continue;
-      if (!(std::max(cosine[2], cosine[3]) < std::max(cosine[0], cosine[1]))) continue;
+      // Rule 6's regularity branch, counted as the number of the four vertices whose valence is not 6 (what
+      // the deviation is under rule 1), rather than by the formula the implementations share.
+      const auto irregular = [](std::array<std::size_t, 4> d) {
+        return std::count_if(d.begin(), d.end(), [](std::size_t k) { return k != 6; });
+      };
+      const bool regularises = irregular({valence[x] - 1, valence[y] - 1, valence[o1] + 1, valence[o2] + 1}) <
+                               irregular({valence[x], valence[y], valence[o1], valence[o2]});
+      const bool raises_angle = std::max(cosine[2], cosine[3]) < std::max(cosine[0], cosine[1]);
+      if (!raises_angle && !regularises) continue;
+      if (!raises_angle) ++regularity_only_flips;
       for (const auto& e : {std::pair{x, y}, {y, o1}, {o1, x}, {y, x}, {x, o2}, {o2, y}}) third.erase(e);
       third[{o2, y}] = o1;
       third[{y, o1}] = o2;
@@ -330,7 +341,7 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
     }
     c[v] = best.corner;
   }
-  Recomputed out{mesh.positions, {}, {}, 0, 0, {}};
+  Recomputed out{mesh.positions, {}, {}, 0, 0, 0, {}};
   const auto count_reversed_now = [&](const std::vector<Vec3>& p) {
     return static_cast<std::size_t>(std::count_if(triangles.begin(), triangles.end(),
                                                   [&](const Triangle& t) { return !upright(t, p); }));
@@ -374,6 +385,7 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
     out.reversed.push_back(count_reversed_now(out.positions));
   }
   out.triangles = triangles;
+  out.regularity_only_flips = regularity_only_flips;
   return out;
 }
 
@@ -435,6 +447,7 @@ EnhanceResult check_pipeline(const TriangleSoup& input) {
   RC_ASSERT(recomputed.triangles == after.triangles);
   RC_ASSERT(recomputed.rejected_moves == result.rejected_moves);
   RC_ASSERT(recomputed.flips == result.flips);
+  RC_CLASSIFY(recomputed.regularity_only_flips > 0, "flipped for regular valences only");
 
   // A run of k iterations is the first k iterations of a longer one and the flip pass that starts the
   // next (flips move nothing); the moves of iteration k ran on the faces after its flip pass.
