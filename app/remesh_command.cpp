@@ -196,7 +196,13 @@ void add_remesh_command(CLI::App& app) {
   command->add_option("--alpha", args->options.alpha, "High-valence relaxation weight α")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  command->add_option("--flip-flatness", args->options.flip_flatness, "Minimum normal dot product for a flip")
+  command
+      ->add_option("--flip-flatness", args->options.flip_flatness, "Minimum normal dot product for a decimation flip")
+      ->check(CLI::Range(-1.0, 1.0))
+      ->capture_default_str();
+  command
+      ->add_option("--enhance-flip-flatness", args->options.enhance_flip_flatness,
+                   "Minimum normal dot product for an enhancement flip")
       ->check(CLI::Range(-1.0, 1.0))
       ->capture_default_str();
   command->add_option("--feature-slide", args->options.feature_slide,

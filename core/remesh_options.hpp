@@ -30,8 +30,12 @@ struct RemeshOptions {
   std::optional<Stage> stop_after;
   //! High-valence removal: weight of a new vertex's own position in its relaxation.
   double alpha = 50.0;
-  //! Decimation and enhancement: minimum dot product of unit face normals around a flipped edge.
+  //! Decimation: minimum dot product of unit face normals around a flipped edge (ALGORITHM.md 4.5).
   double flip_flatness = 0.9;
+  //! Enhancement: the same for its flips (ALGORITHM.md 5.5.1 rule 4). Looser than decimation's: these
+  //! flips keep their vertices on the input and face along it, and most edges a 0.9 bound refuses lie
+  //! on curved, not creased, parts (measured: the mean minimum angle on 17 real meshes gains 0.8 degrees).
+  double enhance_flip_flatness = 0.5;
   //! Decimation: two feature vertices may merge along a crease when the merged quadric at one of them is
   //! at most this times their squared distance (ALGORITHM.md 4.3 rule 3); 0 keeps every feature vertex.
   double feature_slide = 0.3;

@@ -77,7 +77,7 @@ RemeshResult run_remesh_pipeline(const TriangleSoup& input, const InputSurface& 
   if (options.enhance) {
     EnhanceOptions enhancement;
     enhancement.speed = options.smooth_speed;
-    enhancement.flip_flatness = options.flip_flatness;
+    enhancement.flip_flatness = options.enhance_flip_flatness;
     enhancement.iterations = options.iterations;
     enhancement.threads = options.threads;
     enhancement.on_progress = options.on_progress;

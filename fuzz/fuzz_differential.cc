@@ -57,8 +57,8 @@ void require(bool condition, const char* stage, const char* what) {
 //! Byte 0: target faces as a multiple (in 64ths) of the input's, 255 for none. Byte 1: bit 0 decimate,
 //! bit 1 enhance, bits 3 and 4 threads (1 to 4; never 0, whose meaning depends on the machine and would
 //! not replay), bit 6 test mode (see kMaxCheckedFaces); the other bits mean nothing here (fuzz_remesh's
-//! stop stage and second run). Bytes 2 to 6: alpha, flip_flatness, rigidity, smooth_speed, iterations 0
-//! to 3.
+//! stop stage and second run). Bytes 2 to 6: alpha, flip_flatness (both phases'), rigidity, smooth_speed,
+//! iterations 0 to 3.
 RemeshOptions choose(const std::array<std::uint8_t, kOptionBytes>& b, std::size_t input_faces) {
   RemeshOptions o;
   if (b[0] != 255) {
@@ -70,6 +70,7 @@ RemeshOptions choose(const std::array<std::uint8_t, kOptionBytes>& b, std::size_
   o.check_invariants = (b[1] & 64U) != 0 && input_faces <= kMaxCheckedFaces;
   o.alpha = 0.25 * (1.0 + b[2]);
   o.flip_flatness = -1.0 + 2.0 * b[3] / 255.0;
+  o.enhance_flip_flatness = o.flip_flatness;
   o.rigidity = -1.0 + 2.0 * b[4] / 255.0;
   o.smooth_speed = b[5] / 255.0;
   o.iterations = b[6] % 4;

@@ -52,8 +52,8 @@ void require(bool condition) {
 
 //! Byte 0: target faces as a multiple (in 64ths) of the input's, 255 for none. Byte 1: bit 0 decimate,
 //! bit 1 enhance, bit 2 stop after stage (byte 1 >> 3) % 5, bit 6 check invariants, bit 7 run twice.
-//! Bytes 2 to 6: alpha, flip_flatness, rigidity, smooth_speed, iterations 0 to 3 (byte 6's bit 7 is
-//! kRepairBit, read by pipeline_case).
+//! Bytes 2 to 6: alpha, flip_flatness (both phases'), rigidity, smooth_speed, iterations 0 to 3 (byte 6's
+//! bit 7 is kRepairBit, read by pipeline_case).
 struct Choice {
   RemeshOptions options;
   bool run_twice = false;
@@ -74,6 +74,7 @@ Choice choose(const std::array<std::uint8_t, kOptionBytes>& b, std::size_t input
   choice.run_twice = (b[1] & 128U) != 0;
   o.alpha = 0.25 * (1.0 + b[2]);
   o.flip_flatness = -1.0 + 2.0 * b[3] / 255.0;
+  o.enhance_flip_flatness = o.flip_flatness;
   o.rigidity = -1.0 + 2.0 * b[4] / 255.0;
   o.smooth_speed = b[5] / 255.0;
   o.iterations = b[6] % 4;

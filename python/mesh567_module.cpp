@@ -94,6 +94,8 @@ RemeshOptions remesh_options(std::optional<std::size_t> target_faces, const py::
       result.alpha = value.cast<double>();
     } else if (name == "flip_flatness") {
       result.flip_flatness = value.cast<double>();
+    } else if (name == "enhance_flip_flatness") {
+      result.enhance_flip_flatness = value.cast<double>();
     } else if (name == "feature_slide") {
       result.feature_slide = value.cast<double>();
     } else if (name == "rigidity") {
@@ -178,7 +180,8 @@ PYBIND11_MODULE(mesh567, m) {
         "remesh(V, F, target_faces=None, **options) -> (V, F, report)\n\n"
         "V: float64 (n, 3) positions; F: integer (m, 3) counter-clockwise triangles of a closed mesh.\n"
         "options: decimate, enhance (bool), stop_after ('low', 'subdivide', 'high', 'decimate'), alpha,\n"
-        "flip_flatness, feature_slide, rigidity, smooth_speed (float), iterations, threads (int).\n"
+        "flip_flatness, enhance_flip_flatness, feature_slide, rigidity, smooth_speed (float), iterations,\n"
+        "threads (int).\n"
         "report: input and output statistics (the keys of `mesh567 stats --json`), stages, stop_reason,\n"
         "subdivided. The output is the command line's, bit for bit. Raises ValueError for a mesh the\n"
         "command line rejects, with its message. The GIL is released while remeshing.");

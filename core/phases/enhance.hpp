@@ -15,7 +15,7 @@ struct EnhanceOptions {
   int iterations = 10;
   //! A flip needs the unit normals of its two faces, and of the two faces it makes against each of them,
   //! to have dot products >= this (ALGORITHM.md 5.5.1), so no edge along a crease is flipped.
-  double flip_flatness = 0.9;
+  double flip_flatness = 0.5;
   //! Threads for the optimized implementation's first correspondences (§5.4) and each iteration's
   //! proposals (§5.5), split into contiguous vertex ranges; 0 means std::thread::hardware_concurrency().
   //! The acceptance pass stays sequential, so the result does not depend on it; the reference runs on
