@@ -1,7 +1,8 @@
 #pragma once
-//! Phase 5 (ALGORITHM.md §5) on the flat-array mesh: valence-safe angle-raising flips interleaved with
-//! tangential Laplacian relaxation and back-projection onto the input surface under an orientation and
-//! angle guard, feature vertices fixed. Same faces and positions as reference::enhance, bit for bit.
+//! Phase 5 (ALGORITHM.md §5) on the flat-array mesh: valence-safe flips that raise angles or regularise
+//! valences, interleaved with tangential Laplacian relaxation and back-projection onto the input surface
+//! under an orientation and angle guard, feature vertices fixed. Same faces and positions as
+//! reference::enhance, bit for bit.
 
 #include "core/phases/enhance.hpp"
 #include "core/phases/input_surface.hpp"
@@ -14,7 +15,8 @@ using mesh567::EnhanceResult;
 
 //! Relaxes and back-projects every live non-feature vertex of `mesh` onto `input_surface` (§5.3-5.5):
 //! each iteration runs a flip pass (§5.5.1: valences kept in 5..7, flat, upright, smaller minimum angle
-//! raised; one more pass after the last iteration), then proposes every move from the positions at its start, then accepts them in ascending
+//! raised or valences nearer 6; one more pass after the last iteration), then proposes every move from
+//! the positions at its start, then accepts them in ascending
 //! vertex index under the guard (no face around the vertex may become degenerate, nor an upright one —
 //! facing along its corners' input vertex normals — reversed, nor the star's smallest angle smaller), falling back to the projection of the
 //! vertex's current position, or to no move. The number of reversed faces never increases.

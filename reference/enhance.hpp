@@ -1,8 +1,8 @@
 #pragma once
-//! Phase 5 of the pipeline: valence-safe, angle-raising edge flips interleaved with tangential Laplacian
-//! relaxation and back-projection onto the input surface, guarded so that no face turns to face into the
-//! surface and no star's smallest angle shrinks, feature vertices held fixed (ALGORITHM.md, section 5, is
-//! the normative text).
+//! Phase 5 of the pipeline: valence-safe edge flips that raise angles or regularise valences, interleaved
+//! with tangential Laplacian relaxation and back-projection onto the input surface, guarded so that no
+//! face turns to face into the surface and no star's smallest angle shrinks, feature vertices held fixed
+//! (ALGORITHM.md, section 5, is the normative text).
 
 #include "core/phases/enhance.hpp"
 #include "core/phases/input_surface.hpp"
@@ -20,9 +20,10 @@ using mesh567::EnhanceResult;
 //! whose star it lies on; a face is upright when it faces along the sum of its corners' input vertex
 //! normals there (ALGORITHM.md 5.4). Each iteration first flips, in ascending vertex-pair order, every
 //! edge whose flip keeps all valences in 5..7, stays flat and upright and raises the smaller minimum angle
-//! of its two faces (5.5.1; one more pass follows the last iteration); then it proposes every move from
-//! the state at its start and accepts them in ascending vertex index under a guard (5.5.2): a move that
-//! would make a face around the vertex degenerate (face_geometry.hpp) or an upright one reversed, or the
+//! of its two faces or brings the valences of its four vertices nearer 6 (5.5.1; one more pass follows
+//! the last iteration); then it proposes every move from the state at its start and accepts them in
+//! ascending vertex index under a guard (5.5.2): a move that would make a face around the vertex
+//! degenerate (face_geometry.hpp) or an upright one reversed, or the
 //! star's smallest angle smaller, is replaced by the projection of the vertex's current position, or
 //! refused (counted in rejected_moves).
 //! Guarantees: the vertex set and face count are kept and only flips change the face list, so a 5-6-7

@@ -14,7 +14,7 @@ struct EnhanceOptions {
   //! Number of flip-then-relax iterations; one more flip pass follows the last (ALGORITHM.md 5.5).
   int iterations = 10;
   //! A flip needs the unit normals of its two faces, and of the two faces it makes against each of them,
-  //! to have dot products >= this (ALGORITHM.md 5.5.1), so no edge along a crease is flipped.
+  //! to have dot products >= this (ALGORITHM.md 5.5.1), so no edge along a sharp crease is flipped.
   double flip_flatness = 0.5;
   //! Threads for the optimized implementation's first correspondences (§5.4) and each iteration's
   //! proposals (§5.5), split into contiguous vertex ranges; 0 means std::thread::hardware_concurrency().
@@ -32,7 +32,8 @@ struct EnhanceResult {
   //! (vertex, iteration) pairs in which the guard refused both the relaxed-and-projected position and the
   //! projection of the vertex's current position, so the vertex stayed where it was.
   std::size_t rejected_moves = 0;
-  //! Edges flipped to raise the smaller minimum angle of their two faces, over all flip passes.
+  //! Edges flipped to raise the smaller minimum angle of their two faces or to bring their four vertices'
+  //! valences nearer 6 (ALGORITHM.md 5.5.1 rule 6), over all flip passes.
   std::size_t flips = 0;
 
   friend bool operator==(const EnhanceResult&, const EnhanceResult&) = default;
