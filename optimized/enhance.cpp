@@ -70,7 +70,8 @@ bool is_safe(const HalfEdgeMesh& mesh, Index v, const Vec3& x, VertexIndex k, co
 }
 
 // The flip passes (§5.5.1) of one enhancement: run() makes one under the current positions and
-// correspondences and returns the number of flips.
+// correspondences and returns the number of flips; run(false) is the last pass (§5.5), without rule 6's
+// regularity branch.
 class FlipPass {
  public:
   FlipPass(HalfEdgeMesh& mesh, const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
@@ -78,7 +79,8 @@ class FlipPass {
       : mesh_(mesh), correspondence_(correspondence), normals_(normals), flatness_(flatness),
         valence_(mesh.valences()) {}
 
-  std::size_t run() {
+  std::size_t run(bool regularise) {
+    regularise_ = regularise;
     // Only flips change valences, and they update valence_ as they go.
     std::size_t flips = 0;
     edges_in_order();
@@ -162,7 +164,7 @@ class FlipPass {
     // Most edges of a relaxed mesh fail rule 6, so it is tested first (only the conjunction of the rules
     // matters).
     if (!(std::max(shape(g1), shape(g2)) < std::max(shape(f1), shape(f2))) &&
-        !flip_lowers_valence_deviation(valence_[x], valence_[y], valence_[o1], valence_[o2])) {
+        !(regularise_ && flip_lowers_valence_deviation(valence_[x], valence_[y], valence_[o1], valence_[o2]))) {
       return false;
     }
     const Vec3 n1 = normal(f1), n2 = normal(f2), m1 = normal(g1), m2 = normal(g2);
@@ -177,6 +179,7 @@ class FlipPass {
   const std::vector<VertexIndex>& correspondence_;
   const std::vector<Vec3>& normals_;
   double flatness_;
+  bool regularise_ = true;
   std::vector<Index> valence_;
   std::vector<Pair> order_;
 };
@@ -221,7 +224,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
   const std::size_t live_faces = mesh.live_faces();
   FlipPass flip_pass(mesh, correspondence, normals, options.flip_flatness);
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
-    result.flips += flip_pass.run();
+    result.flips += flip_pass.run(true);
     start = mesh.positions();
     parallel_for(slots, options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
       std::vector<Index> ring;
@@ -263,7 +266,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
       options.on_progress({Stage::enhance, result.iterations, static_cast<std::size_t>(options.iterations), live_faces});
     }
   }
-  if (options.iterations > 0) result.flips += flip_pass.run();
+  if (options.iterations > 0) result.flips += flip_pass.run(false);
   return result;
 }
 

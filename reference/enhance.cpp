@@ -90,10 +90,11 @@ FaceShape shape(const Mesh& mesh, const Triangle& face) {
   return {numeric::unit_normal(p0, p1, p2), numeric::largest_cosine(p0, p1, p2), numeric::is_degenerate(p0, p1, p2)};
 }
 
-//! ALGORITHM.md 5.5.1 rules 1-6 for edge (x, y) with faces (x, y, o1) and (y, x, o2).
+//! ALGORITHM.md 5.5.1 rules 1-6 for edge (x, y) with faces (x, y, o1) and (y, x, o2); rule 6's regularity
+//! branch only when `regularise` (every pass but the last).
 bool flip_improves(const Mesh& mesh, VertexIndex x, VertexIndex y, VertexIndex o1, VertexIndex o2,
                    const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
-                   double flatness) {
+                   double flatness, bool regularise) {
   const auto valence = [&](VertexIndex v) { return mesh.valence(VH(static_cast<int>(v))); };
   if (valence(x) < 6 || valence(y) < 6 || valence(o1) > 6 || valence(o2) > 6) return false;
   if (mesh.find_halfedge(VH(static_cast<int>(o1)), VH(static_cast<int>(o2))).is_valid()) return false;
@@ -110,13 +111,13 @@ bool flip_improves(const Mesh& mesh, VertexIndex x, VertexIndex y, VertexIndex o
     return false;
   }
   return std::max(g1.largest_cosine, g2.largest_cosine) < std::max(f1.largest_cosine, f2.largest_cosine) ||
-         flip_lowers_valence_deviation(valence(x), valence(y), valence(o1), valence(o2));
+         (regularise && flip_lowers_valence_deviation(valence(x), valence(y), valence(o1), valence(o2)));
 }
 
 //! One flip pass (ALGORITHM.md 5.5.1): the vertex pairs that are edges at its start, ascending by
-//! (min, max); returns the number of flips.
+//! (min, max); returns the number of flips. `regularise` is false for the last pass (5.5).
 std::size_t flip_pass(Mesh& mesh, const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
-                      double flatness) {
+                      double flatness, bool regularise) {
   std::vector<std::pair<VertexIndex, VertexIndex>> pairs;
   for (const Mesh::EdgeHandle e : mesh.edges()) {
     const auto a = static_cast<VertexIndex>(mesh.from_vertex_handle(mesh.halfedge_handle(e, 0)).idx());
@@ -132,7 +133,7 @@ std::size_t flip_pass(Mesh& mesh, const std::vector<VertexIndex>& correspondence
     const auto o1 = static_cast<VertexIndex>(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)).idx());
     const Mesh::HalfedgeHandle t = mesh.opposite_halfedge_handle(h);
     const auto o2 = static_cast<VertexIndex>(mesh.to_vertex_handle(mesh.next_halfedge_handle(t)).idx());
-    if (!flip_improves(mesh, a, b, o1, o2, correspondence, normals, flatness)) continue;
+    if (!flip_improves(mesh, a, b, o1, o2, correspondence, normals, flatness, regularise)) continue;
     mesh.flip(mesh.edge_handle(h));
     ++flips;
   }
@@ -179,7 +180,7 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
   std::size_t live_faces = 0;
   for ([[maybe_unused]] const Mesh::FaceHandle f : mesh.faces()) ++live_faces;
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
-    result.flips += flip_pass(mesh, correspondence, normals, options.flip_flatness);
+    result.flips += flip_pass(mesh, correspondence, normals, options.flip_flatness, true);
     for (const VH v : mesh.vertices()) start[static_cast<std::size_t>(v.idx())] = to_vec3(mesh.point(v));
     for (const VH v : mesh.vertices()) {
       const std::size_t i = static_cast<std::size_t>(v.idx());
@@ -216,7 +217,9 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
       options.on_progress({Stage::enhance, result.iterations, static_cast<std::size_t>(options.iterations), live_faces});
     }
   }
-  if (options.iterations > 0) result.flips += flip_pass(mesh, correspondence, normals, options.flip_flatness);
+  if (options.iterations > 0) {
+    result.flips += flip_pass(mesh, correspondence, normals, options.flip_flatness, false);
+  }
   return result;
 }
 

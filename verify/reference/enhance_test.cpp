@@ -260,7 +260,7 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
   };
   std::size_t regularity_only_flips = 0;
   // 5.5.1 on the directed-edge map.
-  const auto flip_pass = [&](const std::vector<Vec3>& p) {
+  const auto flip_pass = [&](const std::vector<Vec3>& p, bool last) {
     std::vector<std::pair<VertexIndex, VertexIndex>> pairs;
     for (const auto& [edge, unused] : third) {
       if (edge.first < edge.second) pairs.push_back(edge);
@@ -293,13 +293,15 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
         continue;
       }
       if (!upright(faces[2], p) || !upright(faces[3], p)) continue;
-      // Rule 6's regularity branch, counted as the number of the four vertices whose valence is not 6 (what
-      // the deviation is under rule 1), rather than by the formula the implementations share.
+      // Rule 6's regularity branch (not in the last pass), counted as the number of the four vertices whose
+      // valence is not 6 (what the deviation is under rule 1), rather than by the formula the
+      // implementations share.
       const auto irregular = [](std::array<std::size_t, 4> d) {
         return std::count_if(d.begin(), d.end(), [](std::size_t k) { return k != 6; });
       };
-      const bool regularises = irregular({valence[x] - 1, valence[y] - 1, valence[o1] + 1, valence[o2] + 1}) <
-                               irregular({valence[x], valence[y], valence[o1], valence[o2]});
+      const bool regularises =
+          !last && irregular({valence[x] - 1, valence[y] - 1, valence[o1] + 1, valence[o2] + 1}) <
+                       irregular({valence[x], valence[y], valence[o1], valence[o2]});
       const bool raises_angle = std::max(cosine[2], cosine[3]) < std::max(cosine[0], cosine[1]);
       if (!raises_angle && !regularises) continue;
       if (!raises_angle) ++regularity_only_flips;
@@ -348,7 +350,7 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
   };
   out.reversed.push_back(count_reversed_now(out.positions));
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
-    out.flips += flip_pass(out.positions);
+    out.flips += flip_pass(out.positions, false);
     out.reversed.push_back(count_reversed_now(out.positions));
     out.moved_on.push_back(triangles);
     const std::vector<Vec3> p = out.positions;
@@ -381,7 +383,7 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
     out.reversed.push_back(count_reversed_now(out.positions));
   }
   if (options.iterations > 0) {
-    out.flips += flip_pass(out.positions);
+    out.flips += flip_pass(out.positions, true);
     out.reversed.push_back(count_reversed_now(out.positions));
   }
   out.triangles = triangles;
@@ -449,8 +451,8 @@ EnhanceResult check_pipeline(const TriangleSoup& input) {
   RC_ASSERT(recomputed.flips == result.flips);
   RC_CLASSIFY(recomputed.regularity_only_flips > 0, "flipped for regular valences only");
 
-  // A run of k iterations is the first k iterations of a longer one and the flip pass that starts the
-  // next (flips move nothing); the moves of iteration k ran on the faces after its flip pass.
+  // A run of k iterations has the positions of the first k iterations of a longer one (flips move
+  // nothing); the moves of iteration k ran on the faces after its flip pass.
   TriangleSoup previous = before;
   for (int k = 1; k <= EnhanceOptions{}.iterations; ++k) {
     Mesh prefix = decimated;
