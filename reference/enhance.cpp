@@ -13,7 +13,9 @@
 #include "core/numeric/star_landing.hpp"
 #include "core/numeric/surface_normals.hpp"
 #include "core/numeric/surface_stars.hpp"
+#include "core/phases/acceptance.hpp"
 #include "core/phases/relaxation.hpp"
+#include "core/phases/valence_deviation.hpp"
 
 namespace mesh567::reference {
 namespace {
@@ -88,10 +90,11 @@ FaceShape shape(const Mesh& mesh, const Triangle& face) {
   return {numeric::unit_normal(p0, p1, p2), numeric::largest_cosine(p0, p1, p2), numeric::is_degenerate(p0, p1, p2)};
 }
 
-//! ALGORITHM.md 5.5.1 rules 1-6 for edge (x, y) with faces (x, y, o1) and (y, x, o2).
+//! ALGORITHM.md 5.5.1 rules 1-6 for edge (x, y) with faces (x, y, o1) and (y, x, o2); rule 6's regularity
+//! branch only when `regularise` (every pass but the last).
 bool flip_improves(const Mesh& mesh, VertexIndex x, VertexIndex y, VertexIndex o1, VertexIndex o2,
                    const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
-                   double flatness) {
+                   double flatness, bool regularise) {
   const auto valence = [&](VertexIndex v) { return mesh.valence(VH(static_cast<int>(v))); };
   if (valence(x) < 6 || valence(y) < 6 || valence(o1) > 6 || valence(o2) > 6) return false;
   if (mesh.find_halfedge(VH(static_cast<int>(o1)), VH(static_cast<int>(o2))).is_valid()) return false;
@@ -107,13 +110,14 @@ bool flip_improves(const Mesh& mesh, VertexIndex x, VertexIndex y, VertexIndex o
   if (!upright(mesh, {o2, y, o1}, correspondence, normals) || !upright(mesh, {o1, x, o2}, correspondence, normals)) {
     return false;
   }
-  return std::max(g1.largest_cosine, g2.largest_cosine) < std::max(f1.largest_cosine, f2.largest_cosine);
+  return std::max(g1.largest_cosine, g2.largest_cosine) < std::max(f1.largest_cosine, f2.largest_cosine) ||
+         (regularise && flip_lowers_valence_deviation(valence(x), valence(y), valence(o1), valence(o2)));
 }
 
 //! One flip pass (ALGORITHM.md 5.5.1): the vertex pairs that are edges at its start, ascending by
-//! (min, max); returns the number of flips.
+//! (min, max); returns the number of flips. `regularise` is false for the last pass (5.5).
 std::size_t flip_pass(Mesh& mesh, const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
-                      double flatness) {
+                      double flatness, bool regularise) {
   std::vector<std::pair<VertexIndex, VertexIndex>> pairs;
   for (const Mesh::EdgeHandle e : mesh.edges()) {
     const auto a = static_cast<VertexIndex>(mesh.from_vertex_handle(mesh.halfedge_handle(e, 0)).idx());
@@ -129,7 +133,7 @@ std::size_t flip_pass(Mesh& mesh, const std::vector<VertexIndex>& correspondence
     const auto o1 = static_cast<VertexIndex>(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)).idx());
     const Mesh::HalfedgeHandle t = mesh.opposite_halfedge_handle(h);
     const auto o2 = static_cast<VertexIndex>(mesh.to_vertex_handle(mesh.next_halfedge_handle(t)).idx());
-    if (!flip_improves(mesh, a, b, o1, o2, correspondence, normals, flatness)) continue;
+    if (!flip_improves(mesh, a, b, o1, o2, correspondence, normals, flatness, regularise)) continue;
     mesh.flip(mesh.edge_handle(h));
     ++flips;
   }
@@ -176,7 +180,7 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
   std::size_t live_faces = 0;
   for ([[maybe_unused]] const Mesh::FaceHandle f : mesh.faces()) ++live_faces;
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
-    result.flips += flip_pass(mesh, correspondence, normals, options.flip_flatness);
+    result.flips += flip_pass(mesh, correspondence, normals, options.flip_flatness, true);
     for (const VH v : mesh.vertices()) start[static_cast<std::size_t>(v.idx())] = to_vec3(mesh.point(v));
     for (const VH v : mesh.vertices()) {
       const std::size_t i = static_cast<std::size_t>(v.idx());
@@ -193,20 +197,14 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
     for (const VH v : mesh.vertices()) {
       const std::size_t i = static_cast<std::size_t>(v.idx());
       if (fixed[i]) continue;
-      // The relaxed move must also keep the star's smallest angle (5.5.2); the fallback below need not.
-      if (is_safe(mesh, v, proposed[i], proposed_correspondence[i], accepted, correspondence, normals) &&
-          worst_cosine(mesh, v, proposed[i], accepted) <= worst_cosine(mesh, v, accepted[i], accepted)) {
-        accepted[i] = proposed[i];
-        correspondence[i] = proposed_correspondence[i];
-        continue;
-      }
-      // Staying on the surface where the vertex already is: for a vertex that an earlier move put on the
-      // input this is nearly no move, so the guard rarely has to leave it where it was.
-      const numeric::StarLanding fallback = numeric::land_on_star(stars, accepted[i], correspondence[i]);
-      if (is_safe(mesh, v, fallback.point, fallback.corner, accepted, correspondence, normals)) {
-        accepted[i] = fallback.point;
-        correspondence[i] = fallback.corner;
-      } else {
+      const auto safe = [&](const Vec3& x, VertexIndex k) {
+        return is_safe(mesh, v, x, k, accepted, correspondence, normals);
+      };
+      const auto keeps_angles = [&](const Vec3& x) {
+        return worst_cosine(mesh, v, x, accepted) <= worst_cosine(mesh, v, accepted[i], accepted);
+      };
+      if (!accept_move(stars, proposed[i], proposed_correspondence[i], accepted[i], correspondence[i], safe,
+                       keeps_angles)) {
         ++result.rejected_moves;
       }
     }
@@ -219,7 +217,9 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
       options.on_progress({Stage::enhance, result.iterations, static_cast<std::size_t>(options.iterations), live_faces});
     }
   }
-  if (options.iterations > 0) result.flips += flip_pass(mesh, correspondence, normals, options.flip_flatness);
+  if (options.iterations > 0) {
+    result.flips += flip_pass(mesh, correspondence, normals, options.flip_flatness, false);
+  }
   return result;
 }
 
