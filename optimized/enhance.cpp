@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -26,36 +27,31 @@ namespace {
 // correspondence a few, starting a thread a few tens.
 constexpr std::size_t kMinVerticesPerThread = 256;
 
-// Calls `visit` with the canonical corners (§0.3) of each face around v until it returns false; true when
-// it never did.
-template <class Visit>
-bool all_faces_around(const HalfEdgeMesh& mesh, Index v, Visit visit) {
+// faces := the canonical corners (§0.3) of the faces around v, so that the guard's tests walk the star
+// once per vertex instead of once per test.
+void faces_around(const HalfEdgeMesh& mesh, Index v, std::vector<Triangle>& faces) {
+  faces.clear();
   const Index first = mesh.out(v);
   Index h = first;
   do {
-    const Triangle t = canonical(Triangle{v, mesh.tip(h), mesh.opposite(h)});
+    faces.push_back(canonical(Triangle{v, mesh.tip(h), mesh.opposite(h)}));
     h = mesh.rotate(h);
-    if (!visit(t)) return false;
   } while (h != first);
-  return true;
 }
 
-// The worst shape (largest_cosine, §0.3) of the faces around v with v at x and the others at `current`.
-double worst_cosine(const HalfEdgeMesh& mesh, Index v, const Vec3& x, const std::vector<Vec3>& current) {
+// The worst shape (largest_cosine, §0.3) of `faces` (around v) with v at x and the others at `current`.
+double worst_cosine(std::span<const Triangle> faces, Index v, const Vec3& x, const std::vector<Vec3>& current) {
   double worst = 0.0;
   const auto at = [&](Index w) -> const Vec3& { return w == v ? x : current[w]; };
-  all_faces_around(mesh, v, [&](const Triangle& t) {
-    worst = std::max(worst, numeric::largest_cosine(at(t[0]), at(t[1]), at(t[2])));
-    return true;
-  });
+  for (const Triangle& t : faces) worst = std::max(worst, numeric::largest_cosine(at(t[0]), at(t[1]), at(t[2])));
   return worst;
 }
 
-// The guard (§5.5.2): every face around v, with v at x and correspondence k and its other corners at
-// `current` and `correspondence`, is not degenerate and stays upright if it was.
-bool is_safe(const HalfEdgeMesh& mesh, Index v, const Vec3& x, VertexIndex k, const std::vector<Vec3>& current,
+// The guard (§5.5.2): every face of `faces` (around v), with v at x and correspondence k and its other
+// corners at `current` and `correspondence`, is not degenerate and stays upright if it was.
+bool is_safe(std::span<const Triangle> faces, Index v, const Vec3& x, VertexIndex k, const std::vector<Vec3>& current,
              const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals) {
-  return all_faces_around(mesh, v, [&](const Triangle& t) {
+  return std::all_of(faces.begin(), faces.end(), [&](const Triangle& t) {
     std::array<Vec3, 3> after{};
     for (std::size_t i = 0; i < 3; ++i) after[i] = t[i] == v ? x : current[t[i]];
     if (numeric::is_degenerate(after[0], after[1], after[2])) return false;
@@ -206,30 +202,36 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
 
   const numeric::SurfaceStars& stars = input_surface.stars();
   const std::vector<Vec3> normals = numeric::vertex_normals(stars);
+  // Enhancement neither adds nor deletes vertices, and decimation leaves most slots of the subdivided
+  // mesh dead: the loops below visit the movable vertices only, in ascending index.
+  std::vector<Index> movable;
+  for (Index v = 0; v < slots; ++v) {
+    if (mesh.vertex_live(v) && !fixed[v]) movable.push_back(v);
+  }
   std::vector<VertexIndex> correspondence(slots, 0);
-  parallel_for(slots, options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
-    for (auto v = static_cast<Index>(begin); v < end; ++v) {
-      if (!mesh.vertex_live(v)) continue;
-      correspondence[v] = fixed[v] ? v : numeric::land_near(stars, mesh.position(v)).corner;
+  for (Index v = 0; v < slots; ++v) {
+    if (fixed[v]) correspondence[v] = v;
+  }
+  parallel_for(movable.size(), options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      correspondence[movable[i]] = numeric::land_near(stars, mesh.position(movable[i])).corner;
     }
   });
 
   // Proposals come from the positions and correspondences at the start of the iteration (Jacobi), so
-  // that they are computed in parallel; only the acceptance pass, sequential in ascending index, sees
-  // earlier acceptances.
-  std::vector<Vec3> start;
-  std::vector<Vec3> accepted;
-  std::vector<Vec3> proposed(slots);
-  std::vector<VertexIndex> proposed_correspondence(slots, 0);
+  // that they are computed in parallel before the acceptance pass, sequential in ascending index,
+  // updates the mesh's positions in place: no proposal reads them after that.
+  std::vector<Vec3> proposed(movable.size());
+  std::vector<VertexIndex> proposed_correspondence(movable.size(), 0);
+  std::vector<Triangle> faces;
   const std::size_t live_faces = mesh.live_faces();
   FlipPass flip_pass(mesh, correspondence, normals, options.flip_flatness);
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     result.flips += flip_pass.run(true);
-    start = mesh.positions();
-    parallel_for(slots, options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
+    parallel_for(movable.size(), options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
       std::vector<Index> ring;
-      for (auto v = static_cast<Index>(begin); v < end; ++v) {
-        if (!mesh.vertex_live(v) || fixed[v]) continue;
+      for (std::size_t i = begin; i < end; ++i) {
+        const Index v = movable[i];
         ring.clear();
         const Index first = mesh.out(v);
         Index h = first;
@@ -237,29 +239,29 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
           ring.push_back(mesh.tip(h));
           h = mesh.rotate(h);
         } while (h != first);
-        const numeric::StarLanding landing = relaxation_proposal(ring, start, v, correspondence[v],
+        const numeric::StarLanding landing = relaxation_proposal(ring, mesh.positions(), v, correspondence[v],
                                                                  normals[correspondence[v]], stars, options.speed);
-        proposed[v] = landing.point;
-        proposed_correspondence[v] = landing.corner;
+        proposed[i] = landing.point;
+        proposed_correspondence[i] = landing.corner;
       }
     });
 
-    accepted = start;
-    for (Index v = 0; v < slots; ++v) {
-      if (!mesh.vertex_live(v) || fixed[v]) continue;
+    const std::vector<Vec3>& accepted = mesh.positions();
+    for (std::size_t i = 0; i < movable.size(); ++i) {
+      const Index v = movable[i];
+      faces_around(mesh, v, faces);
       const auto safe = [&](const Vec3& x, VertexIndex k) {
-        return is_safe(mesh, v, x, k, accepted, correspondence, normals);
+        return is_safe(faces, v, x, k, accepted, correspondence, normals);
       };
       const auto keeps_angles = [&](const Vec3& x) {
-        return worst_cosine(mesh, v, x, accepted) <= worst_cosine(mesh, v, accepted[v], accepted);
+        return worst_cosine(faces, v, x, accepted) <= worst_cosine(faces, v, accepted[v], accepted);
       };
-      if (!accept_move(stars, proposed[v], proposed_correspondence[v], accepted[v], correspondence[v], safe,
+      Vec3 position = accepted[v];
+      if (!accept_move(stars, proposed[i], proposed_correspondence[i], position, correspondence[v], safe,
                        keeps_angles)) {
         ++result.rejected_moves;
       }
-    }
-    for (Index v = 0; v < slots; ++v) {
-      if (mesh.vertex_live(v) && !fixed[v]) mesh.set_position(v, accepted[v]);
+      mesh.set_position(v, position);
     }
     ++result.iterations;
     if (options.on_progress) {
