@@ -152,17 +152,17 @@ class FlipPass {
     const Index x = mesh_.tail(h), y = mesh_.tip(h), o1 = mesh_.opposite(h);
     const Index o2 = mesh_.opposite(HalfEdgeMesh::twin(h));
     if (valence_[x] < 6 || valence_[y] < 6 || valence_[o1] > 6 || valence_[o2] > 6) return false;
-    if (mesh_.find_halfedge(o1, o2) != kInvalid) return false;
     const Face f1 = face(x, y, o1), f2 = face(y, x, o2), g1 = face(o2, y, o1), g2 = face(o1, x, o2);
     if (numeric::is_degenerate(g1.p[0], g1.p[1], g1.p[2]) || numeric::is_degenerate(g2.p[0], g2.p[1], g2.p[2])) {
       return false;
     }
-    // Most edges of a relaxed mesh fail rule 6, so it is tested first (only the conjunction of the rules
-    // matters).
-    if (!(std::max(shape(g1), shape(g2)) < std::max(shape(f1), shape(f2))) &&
-        !(regularise_ && flip_lowers_valence_deviation(valence_[x], valence_[y], valence_[o1], valence_[o2]))) {
+    // Most edges of a relaxed mesh fail rule 6, so it is tested before rule 2's walk around o1 and the
+    // normals (only the conjunction of the rules matters).
+    if (!(regularise_ && flip_lowers_valence_deviation(valence_[x], valence_[y], valence_[o1], valence_[o2])) &&
+        !(std::max(shape(g1), shape(g2)) < std::max(shape(f1), shape(f2)))) {
       return false;
     }
+    if (mesh_.find_halfedge(o1, o2) != kInvalid) return false;
     const Vec3 n1 = normal(f1), n2 = normal(f2), m1 = normal(g1), m2 = normal(g2);
     if (!(dot(n1, n2) >= flatness_)) return false;
     for (const Vec3& m : {m1, m2}) {
