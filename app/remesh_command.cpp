@@ -196,15 +196,19 @@ void add_remesh_command(CLI::App& app) {
   command->add_option("--alpha", args->options.alpha, "High-valence relaxation weight α")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  command
-      ->add_option("--flip-flatness", args->options.flip_flatness, "Minimum normal dot product for a decimation flip")
-      ->check(CLI::Range(-1.0, 1.0))
-      ->capture_default_str();
-  command
-      ->add_option("--enhance-flip-flatness", args->options.enhance_flip_flatness,
-                   "Minimum normal dot product for an enhancement flip")
-      ->check(CLI::Range(-1.0, 1.0))
-      ->capture_default_str();
+  CLI::Option* flip_flatness =
+      command
+          ->add_option("--flip-flatness", args->options.flip_flatness,
+                       "Minimum normal dot product for a flip: decimation's, and enhancement's unless "
+                       "--enhance-flip-flatness is given")
+          ->check(CLI::Range(-1.0, 1.0))
+          ->capture_default_str();
+  CLI::Option* enhance_flip_flatness =
+      command
+          ->add_option("--enhance-flip-flatness", args->options.enhance_flip_flatness,
+                       "Minimum normal dot product for an enhancement flip")
+          ->check(CLI::Range(-1.0, 1.0))
+          ->capture_default_str();
   command->add_option("--feature-slide", args->options.feature_slide,
                       "How far off their merged quadric two feature vertices may merge along a crease (0: never)")
       ->check(CLI::NonNegativeNumber)
@@ -226,7 +230,14 @@ void add_remesh_command(CLI::App& app) {
   command->add_flag("--force", args->force, "Allow the output to overwrite the input");
   command->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
   command->add_option("--stats-json", args->stats_json, "Write statistics of the run as JSON to this file");
-  command->callback([args] { run_remesh(*args); });
+  command->callback([args, flip_flatness, enhance_flip_flatness] {
+    // --flip-flatness bounded the flips of both phases before enhancement had a bound of its own; a
+    // script that sets it keeps that meaning.
+    if (flip_flatness->count() > 0 && enhance_flip_flatness->count() == 0) {
+      args->options.enhance_flip_flatness = args->options.flip_flatness;
+    }
+    run_remesh(*args);
+  });
 }
 
 }  // namespace mesh567::app

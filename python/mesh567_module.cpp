@@ -110,6 +110,11 @@ RemeshOptions remesh_options(std::optional<std::size_t> target_faces, const py::
       throw py::type_error("remesh() got an unexpected keyword argument '" + name + "'");
     }
   }
+  // flip_flatness bounded the flips of both phases before enhancement had a bound of its own; a caller
+  // that sets it keeps that meaning.
+  if (options.contains("flip_flatness") && !options.contains("enhance_flip_flatness")) {
+    result.enhance_flip_flatness = result.flip_flatness;
+  }
   return result;
 }
 

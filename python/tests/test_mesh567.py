@@ -69,6 +69,19 @@ def test_remesh_options_match_the_command_line_flags(tmp_path):
         mesh567.remesh(V, F, speed=2)
 
 
+def test_flip_flatness_alone_bounds_both_phases_as_on_the_command_line(tmp_path):
+    V, F = mesh567.read(SAMPLE)
+    for keywords, flags in (({"flip_flatness": 0.95}, ["--flip-flatness", "0.95"]),
+                            ({"flip_flatness": 0.95, "enhance_flip_flatness": 0.5},
+                             ["--flip-flatness", "0.95", "--enhance-flip-flatness", "0.5"])):
+        V2, F2, _ = mesh567.remesh(V, F, **keywords)
+        ours = tmp_path / "python.off"
+        mesh567.write(str(ours), V2, F2)
+        theirs = tmp_path / "cli.off"
+        assert cli("remesh", "-q", SAMPLE, "-o", str(theirs), *flags).returncode == 0
+        assert ours.read_bytes() == theirs.read_bytes(), keywords
+
+
 def test_bad_meshes_raise_value_error_with_the_command_lines_message(tmp_path):
     path = tmp_path / "open.off"
     mesh567.write(str(path), OPEN_V, OPEN_F)

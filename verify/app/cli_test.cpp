@@ -132,6 +132,23 @@ TEST_F(CliTest, SameInputSameOutputBytes) {
   EXPECT_FALSE(slurp(a).empty());
 }
 
+// --flip-flatness bounded both phases' flips before --enhance-flip-flatness existed: alone it still does,
+// and the enhancement bound given beside it wins. The sample's enhancement flips at 0.5 differ from those
+// at 0.95, so the first and last outputs differ (checked, or the test would prove nothing).
+TEST_F(CliTest, FlipFlatnessAloneStillBoundsEnhancementFlips) {
+  const auto remesh = [&](const std::string& name, const std::string& flags) {
+    const fs::path out = dir_ / name;
+    const CommandResult r = run("remesh " + kSample + " -o " + out.string() + " -q " + flags);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return slurp(out);
+  };
+  const std::string alone = remesh("alone.off", "--flip-flatness 0.95");
+  const std::string both = remesh("both.off", "--flip-flatness 0.95 --enhance-flip-flatness 0.95");
+  const std::string looser = remesh("looser.off", "--flip-flatness 0.95 --enhance-flip-flatness 0.5");
+  EXPECT_EQ(alone, both);
+  EXPECT_NE(alone, looser);
+}
+
 TEST_F(CliTest, RepairLeavesAMeshWithoutDegeneraciesByteIdentical) {
   // Every command that reads a mesh takes --repair; on a mesh without degenerate faces it changes nothing.
   const fs::path plain = dir_ / "plain.off";
