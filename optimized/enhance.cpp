@@ -75,6 +75,9 @@ class FlipPass {
       : mesh_(mesh), correspondence_(correspondence), normals_(normals), flatness_(flatness),
         valence_(mesh.valences()) {}
 
+  //! The flipped edges as (x, y) before their flips, in the order made.
+  const std::vector<std::pair<Index, Index>>& flipped() const { return flipped_; }
+
   std::size_t run(bool regularise) {
     regularise_ = regularise;
     // Only flips change valences, and they update valence_ as they go.
@@ -88,6 +91,7 @@ class FlipPass {
       const Index x = mesh_.tail(h), y = mesh_.tip(h), o1 = mesh_.opposite(h);
       const Index o2 = mesh_.opposite(HalfEdgeMesh::twin(h));
       mesh_.flip(HalfEdgeMesh::edge(h));
+      flipped_.emplace_back(x, y);
       --valence_[x];
       --valence_[y];
       ++valence_[o1];
@@ -178,6 +182,7 @@ class FlipPass {
   bool regularise_ = true;
   std::vector<Index> valence_;
   std::vector<Pair> order_;
+  std::vector<std::pair<Index, Index>> flipped_;
 };
 
 }  // namespace
@@ -202,19 +207,28 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
 
   const numeric::SurfaceStars& stars = input_surface.stars();
   const std::vector<Vec3> normals = numeric::vertex_normals(stars);
-  // Enhancement neither adds nor deletes vertices, and decimation leaves most slots of the subdivided
-  // mesh dead: the loops below visit the movable vertices only, in ascending index.
-  std::vector<Index> movable;
+  // Decimation leaves most slots of the subdivided mesh dead, and walking stars spread over all of them
+  // misses the cache at every step. The iterations run on a dense copy instead: to_soup numbers the live
+  // vertices in ascending order, so every index comparison of §5 (canonical corners, visit orders,
+  // ties) comes out as on the mesh itself; live[i] is dense vertex i's index in the mesh.
+  HalfEdgeMesh dense = HalfEdgeMesh::from_soup(mesh.to_soup());
+  std::vector<Index> live;
+  live.reserve(dense.vertex_slots());
   for (Index v = 0; v < slots; ++v) {
-    if (mesh.vertex_live(v) && !fixed[v]) movable.push_back(v);
+    if (mesh.vertex_live(v)) live.push_back(v);
   }
-  std::vector<VertexIndex> correspondence(slots, 0);
-  for (Index v = 0; v < slots; ++v) {
-    if (fixed[v]) correspondence[v] = v;
+  std::vector<Index> movable;
+  std::vector<VertexIndex> correspondence(live.size(), 0);
+  for (Index i = 0; i < live.size(); ++i) {
+    if (fixed[live[i]]) {
+      correspondence[i] = live[i];
+    } else {
+      movable.push_back(i);
+    }
   }
   parallel_for(movable.size(), options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
-      correspondence[movable[i]] = numeric::land_near(stars, mesh.position(movable[i])).corner;
+      correspondence[movable[i]] = numeric::land_near(stars, dense.position(movable[i])).corner;
     }
   });
 
@@ -224,8 +238,8 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
   std::vector<Vec3> proposed(movable.size());
   std::vector<VertexIndex> proposed_correspondence(movable.size(), 0);
   std::vector<Triangle> faces;
-  const std::size_t live_faces = mesh.live_faces();
-  FlipPass flip_pass(mesh, correspondence, normals, options.flip_flatness);
+  const std::size_t live_faces = dense.live_faces();
+  FlipPass flip_pass(dense, correspondence, normals, options.flip_flatness);
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     result.flips += flip_pass.run(true);
     parallel_for(movable.size(), options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
@@ -233,23 +247,23 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
       for (std::size_t i = begin; i < end; ++i) {
         const Index v = movable[i];
         ring.clear();
-        const Index first = mesh.out(v);
+        const Index first = dense.out(v);
         Index h = first;
         do {
-          ring.push_back(mesh.tip(h));
-          h = mesh.rotate(h);
+          ring.push_back(dense.tip(h));
+          h = dense.rotate(h);
         } while (h != first);
-        const numeric::StarLanding landing = relaxation_proposal(ring, mesh.positions(), v, correspondence[v],
+        const numeric::StarLanding landing = relaxation_proposal(ring, dense.positions(), v, correspondence[v],
                                                                  normals[correspondence[v]], stars, options.speed);
         proposed[i] = landing.point;
         proposed_correspondence[i] = landing.corner;
       }
     });
 
-    const std::vector<Vec3>& accepted = mesh.positions();
+    const std::vector<Vec3>& accepted = dense.positions();
     for (std::size_t i = 0; i < movable.size(); ++i) {
       const Index v = movable[i];
-      faces_around(mesh, v, faces);
+      faces_around(dense, v, faces);
       const auto safe = [&](const Vec3& x, VertexIndex k) {
         return is_safe(faces, v, x, k, accepted, correspondence, normals);
       };
@@ -261,7 +275,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
                        keeps_angles)) {
         ++result.rejected_moves;
       }
-      mesh.set_position(v, position);
+      dense.set_position(v, position);
     }
     ++result.iterations;
     if (options.on_progress) {
@@ -269,6 +283,9 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
     }
   }
   if (options.iterations > 0) result.flips += flip_pass.run(false);
+  // The same flips in the same order give the mesh the dense copy's connectivity.
+  for (const auto& [x, y] : flip_pass.flipped()) mesh.flip(HalfEdgeMesh::edge(mesh.find_halfedge(live[x], live[y])));
+  for (const Index i : movable) mesh.set_position(live[i], dense.position(i));
   return result;
 }
 
