@@ -23,6 +23,8 @@ using mesh567::EnhanceResult;
 //! Throws std::invalid_argument when a feature vertex is not at its input position, speed or
 //! flip_flatness is not finite or iterations is negative.
 //! O(V log V) for the first correspondences, then O(V log V) per iteration (the flip pass sorts edges).
+//! Works on a dense copy of the live vertices and faces (O(V + F) more memory for the call), whose
+//! flips it replays on `mesh` at the end: the mesh's slots and half-edges end as if flipped in place.
 EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, const EnhanceOptions& options = {});
 
 }  // namespace mesh567::optimized
