@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace mesh567 {
 
@@ -12,6 +13,10 @@ void check_decimate_options(const DecimateOptions& options) {
       !std::isfinite(options.slide_tolerance) || options.slide_tolerance < 0.0) {
     throw std::invalid_argument(
         "decimate: flip_flatness must be finite, length_weight and slide_tolerance finite and >= 0");
+  }
+  if (options.regularity_weight > kMaxRegularityWeight) {
+    throw std::invalid_argument("decimate: regularity_weight must be at most " +
+                                std::to_string(kMaxRegularityWeight));
   }
 }
 

@@ -4,6 +4,7 @@
 //! coded identically on both sides would be invisible to the differential tests; here each has its own
 //! known-answer tests (verify/core/decimation_rules_test.cpp).
 
+#include <cmath>
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -14,8 +15,8 @@
 
 namespace mesh567 {
 
-//! Throws std::invalid_argument unless flip_flatness is finite and length_weight and slide_tolerance are
-//! finite and >= 0 (§4.1).
+//! Throws std::invalid_argument unless flip_flatness is finite, length_weight and slide_tolerance are
+//! finite and >= 0, and regularity_weight is at most kMaxRegularityWeight (§4.1).
 void check_decimate_options(const DecimateOptions& options);
 
 //! §4.3 rules 1-2 from the valences of the endpoints (da, db) and of the opposite vertices (du1, du2):
@@ -38,15 +39,36 @@ bool slide_lands_on_b(const numeric::Quadric& q, const Vec3& pa, const Vec3& pb)
 //! order) with the smallest Q, the earlier on a tie.
 Vec3 unprojected_target(const numeric::Quadric& q, const Vec3& pa, const Vec3& pb);
 
-//! The cost's length term w * |pb - pa|², computed exactly as collapse_cost computes it.
-inline double length_term(const Vec3& pa, const Vec3& pb, double length_weight) {
-  return length_weight * squared_norm(pb - pa);
+//! §4.3's regularity change of collapsing an edge whose endpoints have valences da, db and whose opposite
+//! vertices have du1, du2: Σ(d - 6)² over the merged vertex (da + db - 4) and the opposite vertices (one
+//! less each) after the collapse, minus Σ(d - 6)² over the four vertices before. No other vertex's
+//! valence changes. Inline: it runs for every edge an operation touches.
+inline int regularity_change(unsigned da, unsigned db, unsigned du1, unsigned du2) {
+  const auto irregularity = [](int d) { return (d - 6) * (d - 6); };
+  const int a = static_cast<int>(da);
+  const int b = static_cast<int>(db);
+  const int u1 = static_cast<int>(du1);
+  const int u2 = static_cast<int>(du2);
+  const int after = irregularity(a + b - 4) + irregularity(u1 - 1) + irregularity(u2 - 1);
+  const int before = irregularity(a) + irregularity(b) + irregularity(u1) + irregularity(u2);
+  return after - before;
 }
 
-//! §4.3's cost Q(p) + w * |pb - pa|².
+//! §4.3's regularity factor 2^(k * regularity_change), k = regularity_weight: a power of two, so it
+//! scales the length term exactly.
+inline double regularity_factor(unsigned da, unsigned db, unsigned du1, unsigned du2, unsigned regularity_weight) {
+  return std::ldexp(1.0, static_cast<int>(regularity_weight) * regularity_change(da, db, du1, du2));
+}
+
+//! The cost's length term (w * factor) * |pb - pa|², computed exactly as collapse_cost computes it.
+inline double length_term(const Vec3& pa, const Vec3& pb, double length_weight, double factor) {
+  return (length_weight * factor) * squared_norm(pb - pa);
+}
+
+//! §4.3's cost Q(p) + (w * factor) * |pb - pa|², factor the regularity factor.
 inline double collapse_cost(const numeric::Quadric& q, const Vec3& p, const Vec3& pa, const Vec3& pb,
-                            double length_weight) {
-  return numeric::evaluate(q, p) + length_term(pa, pb, length_weight);
+                            double length_weight, double factor) {
+  return numeric::evaluate(q, p) + length_term(pa, pb, length_weight, factor);
 }
 
 //! §4.5 rule 1 for a flip of (x, y) into (o1, o2): d(x) >= 6, d(y) >= 6, d(o1) <= 6, d(o2) <= 6.

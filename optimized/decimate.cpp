@@ -98,7 +98,7 @@ class Decimator {
     for (Index e = 0; e < mesh_.edge_slots(); ++e) {
       if (!mesh_.edge_live(e)) continue;
       const Index h = ascending(e);
-      if (valences_allow(h)) candidates.emplace_back(e, unsettled_key(mesh_.tail(h), mesh_.tip(h)));
+      if (valences_allow(h)) candidates.emplace_back(e, unsettled_key(h));
     }
     std::vector<Queued> unsettled(candidates.size());
     queue_.assign(std::move(candidates), std::move(unsettled));
@@ -235,10 +235,19 @@ class Decimator {
                                      valence_[mesh_.opposite(HalfEdgeMesh::twin(h))]);
   }
 
-  // A lower bound of the key evaluate() would give edge (a, b), a < b, if allowed: its cost is
-  // Q(p) + w|P(b) - P(a)|², rounded, and Q(p) >= -floor at any placement p.
-  EdgeKey unsettled_key(Index a, Index b) const {
-    return {length_term(position(a), position(b), options_.length_weight) -
+  // §4.3's regularity factor of the edge of h.
+  double regularity(Index h) const {
+    return regularity_factor(valence_[mesh_.tail(h)], valence_[mesh_.tip(h)], valence_[mesh_.opposite(h)],
+                             valence_[mesh_.opposite(HalfEdgeMesh::twin(h))], options_.regularity_weight);
+  }
+
+  // A lower bound of the key evaluate() would give the edge of h = a -> b, a < b, if allowed: its cost
+  // is Q(p) + (w r)|P(b) - P(a)|², rounded, with the same length term, and Q(p) >= -floor at any
+  // placement p.
+  EdgeKey unsettled_key(Index h) const {
+    const Index a = mesh_.tail(h);
+    const Index b = mesh_.tip(h);
+    return {length_term(position(a), position(b), options_.length_weight, regularity(h)) -
                 numeric::floor_of_sum(slack_[a], slack_[b], coordinate_bound_),
             a, b};
   }
@@ -264,7 +273,8 @@ class Decimator {
     if (!chosen) return result;
     result.allowed = true;
     result.placement = *chosen;
-    result.cost = collapse_cost(q, result.placement.position, position(a), position(b), options_.length_weight);
+    result.cost = collapse_cost(q, result.placement.position, position(a), position(b), options_.length_weight,
+                                regularity(h));
     return result;
   }
 
@@ -291,7 +301,7 @@ class Decimator {
       queued.projected = *kept;
       queued.has_projection = true;
     }
-    queue_.set(e, unsettled_key(a, b), queued);
+    queue_.set(e, unsettled_key(h), queued);
   }
 
   // Evaluates unsettled edges from the top until a settled one is on top: that is the allowed edge of
@@ -363,9 +373,9 @@ class Decimator {
   }
 
   // After a collapse into s with opposite vertices u1, u2: the closed neighbourhood of s (valences,
-  // neighbour sets, the position of s) and the edges opposite u1 or u2 where that vertex's valence is
-  // now 5. An edge opposite u with no endpoint in N[s] depends on u only through rule 2, d(u) >= 6, and
-  // d(u) just fell by one: from 7 nothing changes, from 6 the edge is forbidden now.
+  // neighbour sets, the position of s) and the edges opposite u1 and u2. An edge opposite u with no
+  // endpoint in N[s] depends on u only through d(u), which just fell by one: rule 2 and the regularity
+  // factor.
   void collect_after_collapse(Index s, Index u1, Index u2) {
     begin_region();
     add_to_region(s);
@@ -375,12 +385,8 @@ class Decimator {
       add_to_region(mesh_.tip(g));
       g = mesh_.rotate(g);
     } while (g != start);
-    std::array<Index, 2> fell_to_five{};
-    std::size_t count = 0;
-    for (const Index u : {u1, u2}) {
-      if (valence_[u] < 6) fell_to_five[count++] = u;
-    }
-    collect_near(std::span<const Index>(fell_to_five.data(), count));
+    const std::array<Index, 2> opposite{u1, u2};
+    collect_near(opposite);
   }
 
   // Around a flip of (x, y) into (o1, o2): the four vertices (valences, neighbours, faces) and the edges

@@ -176,9 +176,11 @@ class Decimator {
     const HH h = mesh_.find_halfedge(a, b);
     const VH u1 = opposite(h);
     const VH u2 = opposite(mesh_.opposite_halfedge_handle(h));
-    if (!collapse_valences_allowed(mesh_.valence(a), mesh_.valence(b), mesh_.valence(u1), mesh_.valence(u2))) {
-      return result;
-    }
+    const auto da = static_cast<unsigned>(mesh_.valence(a));
+    const auto db = static_cast<unsigned>(mesh_.valence(b));
+    const auto du1 = static_cast<unsigned>(mesh_.valence(u1));
+    const auto du2 = static_cast<unsigned>(mesh_.valence(u2));
+    if (!collapse_valences_allowed(da, db, du1, du2)) return result;
     // Link condition: u1 and u2 must be the only common neighbours, or the collapse pinches the surface.
     const std::vector<VH> na = neighbours(a);
     std::size_t common = 0;
@@ -194,7 +196,8 @@ class Decimator {
     if (!chosen) return result;
     result.allowed = true;
     result.placement = *chosen;
-    result.cost = collapse_cost(q, result.placement.position, position(a), position(b), options_.length_weight);
+    result.cost = collapse_cost(q, result.placement.position, position(a), position(b), options_.length_weight,
+                                regularity_factor(da, db, du1, du2, options_.regularity_weight));
     return result;
   }
 

@@ -11,6 +11,10 @@
 
 namespace mesh567 {
 
+//! The largest DecimateOptions::regularity_weight: an allowed collapse changes Σ(valence - 6)² by -4..2,
+//! so the factor stays within 2^-64..2^32, far from underflow and overflow.
+inline constexpr unsigned kMaxRegularityWeight = 16;
+
 struct DecimateOptions {
   //! Stop once the mesh has at most this many faces; the pipeline passes its input's face count.
   //! 0 decimates as far as the rules allow.
@@ -26,6 +30,12 @@ struct DecimateOptions {
   //! The pipeline pins the input's feature vertices (InputSurface::features) so that geometry enhancement
   //! finds them where they were.
   std::vector<bool> pinned;
+  //! Each unit by which a collapse would raise Σ(valence - 6)² over the vertices whose valence it
+  //! changes multiplies its length term by 2^regularity_weight (and each unit it lowers it divides it):
+  //! collapses that leave valence 6 behind go first, so the mesh decimation leaves is regular enough
+  //! for relaxation to shape its triangles well. 0 ranks by quadric error and length alone. At most
+  //! kMaxRegularityWeight.
+  unsigned regularity_weight = 2;
   //! Two pinned vertices may merge when the merged quadric at one of them is at most this times the
   //! squared edge length (a slide along a crease; the survivor stays put). 0 keeps every pinned vertex.
   double slide_tolerance = 0.0;

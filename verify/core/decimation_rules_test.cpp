@@ -1,6 +1,6 @@
 // Decimation's mesh-free rules (core/decimation_rules.hpp), each by known answers: the option checks,
 // the valence rules of collapses and flips, the crease slide, the target of the quadric and its
-// fallbacks, the cost, rule 5's fallback order, the flatness test, the canonical rotation, and the
+// fallbacks, the cost and its regularity factor, rule 5's fallback order, the flatness test, the canonical rotation, and the
 // collapse loop's stop reasons and counts.
 #include <gtest/gtest.h>
 
@@ -29,7 +29,8 @@ TEST(DecimationRules, OptionsAreChecked) {
            [](DecimateOptions& o) { o.length_weight = -0.1; },
            [](DecimateOptions& o) { o.length_weight = std::numeric_limits<double>::infinity(); },
            [](DecimateOptions& o) { o.slide_tolerance = -1.0; },
-           [](DecimateOptions& o) { o.slide_tolerance = std::numeric_limits<double>::infinity(); }}) {
+           [](DecimateOptions& o) { o.slide_tolerance = std::numeric_limits<double>::infinity(); },
+           [](DecimateOptions& o) { o.regularity_weight = kMaxRegularityWeight + 1; }}) {
     DecimateOptions options;
     bad(options);
     EXPECT_THROW(check_decimate_options(options), std::invalid_argument);
@@ -37,7 +38,11 @@ TEST(DecimationRules, OptionsAreChecked) {
   DecimateOptions zero;
   zero.length_weight = 0.0;
   zero.flip_flatness = -1.0;
+  zero.regularity_weight = 0;
   EXPECT_NO_THROW(check_decimate_options(zero));
+  DecimateOptions strongest;
+  strongest.regularity_weight = kMaxRegularityWeight;
+  EXPECT_NO_THROW(check_decimate_options(strongest));
 }
 
 TEST(DecimationRules, CollapseValences) {
@@ -102,9 +107,32 @@ TEST(DecimationRules, TargetWithoutOptimumIsTheBestCandidate) {
 
 TEST(DecimationRules, Cost) {
   const Quadric q = floor_plane();
-  EXPECT_EQ(length_term({0, 0, 0}, {0, 3, 4}, 0.5), 12.5);
-  EXPECT_EQ(collapse_cost(q, {0, 0, 2}, {0, 0, 0}, {0, 3, 4}, 0.5), 4.0 + 12.5);
-  EXPECT_EQ(collapse_cost(q, {7, 7, 0}, {0, 0, 0}, {1, 0, 0}, 0.0), 0.0);
+  EXPECT_EQ(length_term({0, 0, 0}, {0, 3, 4}, 0.5, 1.0), 12.5);
+  EXPECT_EQ(length_term({0, 0, 0}, {0, 3, 4}, 0.5, 0.25), 3.125);
+  EXPECT_EQ(collapse_cost(q, {0, 0, 2}, {0, 0, 0}, {0, 3, 4}, 0.5, 1.0), 4.0 + 12.5);
+  EXPECT_EQ(collapse_cost(q, {0, 0, 2}, {0, 0, 0}, {0, 3, 4}, 0.5, 16.0), 4.0 + 200.0);
+  EXPECT_EQ(collapse_cost(q, {7, 7, 0}, {0, 0, 0}, {1, 0, 0}, 0.0, 16.0), 0.0);
+}
+
+TEST(DecimationRules, RegularityChange) {
+  // 5-5 edge, opposite vertices 7 and 7: before 1 + 1 + 1 + 1, after merged 6 and both 6: 0.
+  EXPECT_EQ(regularity_change(5, 5, 7, 7), -4);
+  EXPECT_EQ(regularity_change(5, 5, 6, 6), 0);   // 2 before; the opposite vertices fall to 5: 2 after
+  EXPECT_EQ(regularity_change(5, 5, 7, 6), -2);  // 2 + 1 before, 0 + 0 + 1 after
+  EXPECT_EQ(regularity_change(5, 6, 6, 6), 2);   // 1 before; merged 7 and two 5s: 3
+  EXPECT_EQ(regularity_change(6, 5, 7, 7), -2);  // 1 + 2 before; merged 7: 1
+  EXPECT_EQ(regularity_change(5, 6, 7, 6), 0);   // symmetric in the endpoints and in the opposite vertices
+  EXPECT_EQ(regularity_change(6, 5, 6, 7), 0);
+}
+
+TEST(DecimationRules, RegularityFactorIsAPowerOfTwo) {
+  EXPECT_EQ(regularity_factor(5, 5, 7, 7, 2), 1.0 / 256.0);  // 4^-4
+  EXPECT_EQ(regularity_factor(5, 5, 6, 6, 2), 1.0);
+  EXPECT_EQ(regularity_factor(5, 6, 6, 6, 2), 16.0);  // 4^2
+  EXPECT_EQ(regularity_factor(5, 6, 6, 6, 1), 4.0);
+  EXPECT_EQ(regularity_factor(5, 5, 7, 7, 0), 1.0);  // weight 0: off
+  EXPECT_EQ(regularity_factor(5, 5, 7, 7, kMaxRegularityWeight), 0x1p-64);
+  EXPECT_EQ(regularity_factor(5, 6, 6, 6, kMaxRegularityWeight), 0x1p32);
 }
 
 struct Spot {

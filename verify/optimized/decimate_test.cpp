@@ -1,6 +1,7 @@
 // Decimation and enhancement of the optimized pipeline against the reference: on 5-6-7 meshes made by
 // converting generated closed meshes of genus 0-10, stress meshes and several components, with random
-// targets, random pinned vertices, crease slides on or off and random flatness, the optimized decimation
+// targets, random pinned vertices, crease slides on or off, random flatness and regularity weights (off,
+// default, strongest), the optimized decimation
 // makes the same
 // collapses and flips (same output soup bit for bit, same counts, same stop reason); its own checking
 // mode (every cached cost against a fresh evaluation after every operation) passes; the result stays
@@ -38,6 +39,7 @@ struct Setup {
   std::size_t target = 0;
   double flatness = 0.9;
   double slide = 0.0;
+  unsigned regularity = 2;
   std::vector<bool> pinned;
 };
 
@@ -48,6 +50,7 @@ Setup generate(const rc::Gen<TriangleSoup>& inputs, bool pin_features) {
   s.target = *rc::gen::inRange<std::size_t>(0, s.mesh.triangles.size() + 1);
   s.flatness = *rc::gen::element(0.9, 0.5, 0.99, -1.0);
   s.slide = *rc::gen::element(0.0, 0.3, 3.0);
+  s.regularity = *rc::gen::element(2U, 0U, 1U, kMaxRegularityWeight);
   if (pin_features) {
     s.pinned = feature_vertices(s.input, 0.15);
   } else {
@@ -66,6 +69,7 @@ std::string compare_decimation(const Setup& s, bool check_invariants, TriangleSo
   ro.flip_flatness = s.flatness;
   ro.pinned = s.pinned;
   ro.slide_tolerance = s.slide;
+  ro.regularity_weight = s.regularity;
   const reference::DecimateResult rr = reference::decimate(ref, ro);
 
   HalfEdgeMesh opt = HalfEdgeMesh::from_soup(s.mesh);
@@ -74,6 +78,7 @@ std::string compare_decimation(const Setup& s, bool check_invariants, TriangleSo
   oo.flip_flatness = s.flatness;
   oo.pinned = s.pinned;
   oo.slide_tolerance = s.slide;
+  oo.regularity_weight = s.regularity;
   oo.check_invariants = check_invariants;
   const DecimateResult orr = decimate(opt, oo);
 
@@ -154,6 +159,7 @@ RC_GTEST_PROP(OptimizedEnhancement, MatchesReference, ()) {
   ro.flip_flatness = s.flatness;
   ro.pinned = s.pinned;
   ro.slide_tolerance = s.slide;
+  ro.regularity_weight = s.regularity;
   reference::decimate(ref, ro);
   HalfEdgeMesh opt = HalfEdgeMesh::from_soup(s.mesh);
   DecimateOptions oo;
@@ -161,6 +167,7 @@ RC_GTEST_PROP(OptimizedEnhancement, MatchesReference, ()) {
   oo.flip_flatness = s.flatness;
   oo.pinned = s.pinned;
   oo.slide_tolerance = s.slide;
+  oo.regularity_weight = s.regularity;
   decimate(opt, oo);
 
   EnhanceOptions options;
