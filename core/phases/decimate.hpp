@@ -35,7 +35,7 @@ struct DecimateOptions {
   //! collapses that leave valence 6 behind go first, so the mesh decimation leaves is regular enough
   //! for relaxation to shape its triangles well. 0 ranks by quadric error and length alone. At most
   //! kMaxRegularityWeight.
-  unsigned regularity_weight = 2;
+  unsigned regularity_weight = 1;
   //! Two pinned vertices may merge when the merged quadric at one of them is at most this times the
   //! squared edge length (a slide along a crease; the survivor stays put). 0 keeps every pinned vertex.
   double slide_tolerance = 0.0;

@@ -39,7 +39,7 @@ struct Setup {
   std::size_t target = 0;
   double flatness = 0.9;
   double slide = 0.0;
-  unsigned regularity = 2;
+  unsigned regularity = 1;
   std::vector<bool> pinned;
 };
 
@@ -50,7 +50,7 @@ Setup generate(const rc::Gen<TriangleSoup>& inputs, bool pin_features) {
   s.target = *rc::gen::inRange<std::size_t>(0, s.mesh.triangles.size() + 1);
   s.flatness = *rc::gen::element(0.9, 0.5, 0.99, -1.0);
   s.slide = *rc::gen::element(0.0, 0.3, 3.0);
-  s.regularity = *rc::gen::element(2U, 0U, 1U, kMaxRegularityWeight);
+  s.regularity = *rc::gen::element(1U, 0U, 2U, kMaxRegularityWeight);
   if (pin_features) {
     s.pinned = feature_vertices(s.input, 0.15);
   } else {

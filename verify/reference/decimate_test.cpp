@@ -282,7 +282,7 @@ TEST(Decimate, SubdividedMeshShrinksBackQuickly) {
 TEST(Decimate, ConvertedMeshesComeBackNearTheirInputSize) {
   // Conversion multiplies the face count by about 9 (1-to-9 subdivision); decimation pins the input's
   // feature vertices, as the pipeline does. The bipyramid's two valence-30 apices leave regions too
-  // sharp for flips, so it stops short of the input size there, but not far from it (1.9 times its 60
+  // sharp for flips, so it stops short of the input size there, but not far from it (1.97 times its 60
   // faces with the regularity factor of ALGORITHM.md 4.3, 4.07 times without); the voxel pretzels reach
   // it.
   for (const TriangleSoup& input : {verify::pretzel(2, 2), verify::pretzel(3, 3), verify::bipyramid(30)}) {
@@ -305,23 +305,23 @@ TEST(Decimate, ConvertedMeshesComeBackNearTheirInputSize) {
 
 TEST(Decimate, RegularityWeightLeavesMoreValenceSix) {
   // The regularity factor (ALGORITHM.md 4.3) is what makes decimation leave valence 6 behind: the same
-  // converted mesh decimated to its input size with k = 2 has a far larger share of valence-6 vertices
-  // than with k = 0 (measured: 65% against 42%), with the same guarantees.
+  // converted mesh decimated to its input size with the default k = 1 has a far larger share of
+  // valence-6 vertices than with k = 0, with the same guarantees.
   const TriangleSoup input = verify::pretzel(2, 2);
   Mesh converted_mesh = to_openmesh(input);
   convert_to_567(converted_mesh);
   const TriangleSoup converted = to_soup(converted_mesh);
   std::array<double, 2> share6{};
-  for (const unsigned weight : {0U, 2U}) {
+  for (const unsigned weight : {0U, 1U}) {
     DecimateOptions options;
     options.target_faces = input.triangles.size();
     options.regularity_weight = weight;
     const DecimateRun run = decimate_soup(converted, options);
     EXPECT_EQ(run_problem(converted, options, run), "");
-    share6[weight / 2] = static_cast<double>(verify::valence_counts(run.output)[6]) /
+    share6[weight] = static_cast<double>(verify::valence_counts(run.output)[6]) /
                          static_cast<double>(run.output.positions.size());
     std::printf("regularity weight %u: %zu faces, %.0f%% of the vertices of valence 6\n", weight,
-                run.result.faces_after, 100.0 * share6[weight / 2]);
+                run.result.faces_after, 100.0 * share6[weight]);
   }
   EXPECT_GT(share6[1], share6[0] + 0.15);
 }
