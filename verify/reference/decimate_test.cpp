@@ -1,7 +1,7 @@
 // 5-6-7-preserving decimation: the mesh stays valid and 5-6-7 after every collapse and flip (checking
 // mode), topology is kept, the stop reason is true, pinned vertices stay put, every vertex stays on the
-// surface it started on, and the result depends on vertex indices and positions only, not on OpenMesh's
-// face or edge numbering.
+// surface it started on, the result depends on vertex indices and positions only, not on OpenMesh's
+// face or edge numbering, and the regularity factor leaves more valence-6 vertices behind.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
