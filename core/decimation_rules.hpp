@@ -11,6 +11,7 @@
 
 #include "core/numeric/quadric.hpp"
 #include "core/phases/decimate.hpp"
+#include "core/phases/valence_deviation.hpp"
 #include "core/vec3.hpp"
 
 namespace mesh567 {
@@ -40,18 +41,18 @@ bool slide_lands_on_b(const numeric::Quadric& q, const Vec3& pa, const Vec3& pb)
 Vec3 unprojected_target(const numeric::Quadric& q, const Vec3& pa, const Vec3& pb);
 
 //! §4.3's regularity change of collapsing an edge whose endpoints have valences da, db and whose opposite
-//! vertices have du1, du2: Σ(d - 6)² over the merged vertex (da + db - 4) and the opposite vertices (one
-//! less each) after the collapse, minus Σ(d - 6)² over the four vertices before. No other vertex's
-//! valence changes. Inline: it runs for every edge an operation touches.
+//! vertices have du1, du2: the valence deviations (valence_deviation.hpp) of the merged vertex
+//! (da + db - 4) and the opposite vertices (one less each) after the collapse, minus those of the four
+//! vertices before. No other vertex's valence changes. Inline: it runs for every edge an operation
+//! touches.
 inline int regularity_change(unsigned da, unsigned db, unsigned du1, unsigned du2) {
-  const auto irregularity = [](int d) { return (d - 6) * (d - 6); };
-  const int a = static_cast<int>(da);
-  const int b = static_cast<int>(db);
-  const int u1 = static_cast<int>(du1);
-  const int u2 = static_cast<int>(du2);
-  const int after = irregularity(a + b - 4) + irregularity(u1 - 1) + irregularity(u2 - 1);
-  const int before = irregularity(a) + irregularity(b) + irregularity(u1) + irregularity(u2);
-  return after - before;
+  const long a = da;
+  const long b = db;
+  const long u1 = du1;
+  const long u2 = du2;
+  const long after = valence_deviation(a + b - 4) + valence_deviation(u1 - 1) + valence_deviation(u2 - 1);
+  const long before = valence_deviation(a) + valence_deviation(b) + valence_deviation(u1) + valence_deviation(u2);
+  return static_cast<int>(after - before);
 }
 
 //! §4.3's regularity factor 2^(k * regularity_change), k = regularity_weight: a power of two, so it
