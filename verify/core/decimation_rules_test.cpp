@@ -98,6 +98,20 @@ TEST(DecimationRules, TargetIsTheOptimumNearTheEdge) {
   EXPECT_EQ(far, (Vec3{5, 5, 0}));
 }
 
+TEST(DecimationRules, OptimumExactlyAsFarAsTheEdgeIsLongIsStillTheTarget) {
+  // The planes x = 0, y = 0 and z = 0: every entry is exact and the optimum is the origin. The edge from
+  // (1, -0.5, 0) to (1, 0.5, 0) has length 1 and its midpoint (1, 0, 0) is at distance 1 from the origin:
+  // the boundary of §4.3's "no farther from the midpoint than the edge is long", which still admits the
+  // optimum (the best of a, b and the midpoint would be the midpoint).
+  const Quadric axes = numeric::face_quadric({0, 0, 0}, {1, 0, 0}, {0, 1, 0}) +
+                       numeric::face_quadric({0, 0, 0}, {0, 1, 0}, {0, 0, 1}) +
+                       numeric::face_quadric({0, 0, 0}, {0, 0, 1}, {1, 0, 0});
+  const Vec3 target = unprojected_target(axes, {1, -0.5, 0}, {1, 0.5, 0});
+  EXPECT_EQ(squared_norm(target), 0.0);
+  // Just beyond the boundary the midpoint wins.
+  EXPECT_EQ(unprojected_target(axes, {1, -0.5, 0}, {1, 0.4375, 0}), (Vec3{1, -0.03125, 0}));
+}
+
 TEST(DecimationRules, TargetWithoutOptimumIsTheBestCandidate) {
   const Quadric flat = floor_plane();  // no optimum: a plane
   EXPECT_EQ(unprojected_target(flat, {0, 0, 1}, {1, 0, -0.125}), (Vec3{1, 0, -0.125}));
