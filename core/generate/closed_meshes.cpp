@@ -84,7 +84,11 @@ TriangleSoup shuffled(const TriangleSoup& soup, std::mt19937_64& rng) {
 TriangleSoup randomly_edited(const TriangleSoup& base, int edits, std::mt19937_64& rng) {
   EditableMesh mesh(base);
   for (int i = 0; i < edits; ++i) {
-    const auto [u, v] = mesh.edge_of(mesh.random_face(rng), static_cast<int>(draw(rng, 3)));
+    // Two draws as two statements: as arguments of one call their order would be the compiler's (g++ and
+    // clang++ generated different meshes from one seed). This is the order g++ chose.
+    const auto side = static_cast<int>(draw(rng, 3));
+    const std::uint32_t face = mesh.random_face(rng);
+    const auto [u, v] = mesh.edge_of(face, side);
     switch (draw(rng, 3)) {
       case 0:
         if (mesh.can_split_edge(u, v)) mesh.split_edge(u, v);

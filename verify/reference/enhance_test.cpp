@@ -111,7 +111,8 @@ RC_GTEST_PROP(Enhance, JitteredMeshReturnsOntoTheSurface, ()) {
   std::uniform_real_distribution<double> offset(-0.2 * mean_edge_length(input), 0.2 * mean_edge_length(input));
   for (const auto v : mesh.vertices()) {
     if (feature[static_cast<std::size_t>(v.idx())]) continue;
-    mesh.set_point(v, mesh.point(v) + Mesh::Point(offset(rng), offset(rng), offset(rng)));
+    // Braces: their three draws happen in order, whichever compiler (a call's arguments have no order).
+    mesh.set_point(v, mesh.point(v) + Mesh::Point{offset(rng), offset(rng), offset(rng)});
   }
   const TriangleSoup before = to_soup(mesh);
   EnhanceOptions options;
