@@ -309,7 +309,7 @@ def goals_table(conversion, decimation, cli):
                     f"≥ 50M/s | {verdict(run['output_faces_per_s'], 50e6, False)} |")
     for name, _, wall, _, stages, faces in (r for r in cli if r[1] == 2 and "enhance" in r[4] and r[5]):
         per_million = float(stages["enhance"]) / (faces / 1e6)
-        rows.append(f"| enhancement (helper 11's), {name}, 2 threads | {per_million:.2f} s per million output faces | "
+        rows.append(f"| enhancement, {name}, 2 threads | {per_million:.2f} s per million output faces | "
                     f"≤ 1 s | {verdict(per_million, 1.0)} |")
     horse = cli_row("horse (40K)", 2)
     rows.append(f"| horse, whole CLI, 2 threads | {f'{horse[2]:.2f} s' if horse else '—'} | ≤ 0.5 s | "
