@@ -65,7 +65,7 @@ bool is_safe(std::span<const Triangle> faces, Index v, const Vec3& x, VertexInde
   });
 }
 
-// The flip passes (§5.5.1) of one enhancement: run() makes one under the current positions and
+// The flip passes (§5.5.1) of one enhancement: run(true) makes one under the current positions and
 // correspondences and returns the number of flips; run(false) is the last pass (§5.5), without rule 6's
 // regularity branch.
 class FlipPass {
@@ -205,6 +205,8 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
     ++result.fixed_vertices;
   }
 
+  // With no iteration there is no flip pass either (§5.5): nothing to copy, land or relax.
+  if (options.iterations == 0) return result;
   const numeric::SurfaceStars& stars = input_surface.stars();
   const std::vector<Vec3> normals = numeric::vertex_normals(stars);
   // Decimation leaves most slots of the subdivided mesh dead, and walking stars spread over all of them
@@ -282,7 +284,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
       options.on_progress({Stage::enhance, result.iterations, static_cast<std::size_t>(options.iterations), live_faces});
     }
   }
-  if (options.iterations > 0) result.flips += flip_pass.run(false);
+  result.flips += flip_pass.run(false);
   // The same flips in the same order give the mesh the dense copy's connectivity.
   for (const auto& [x, y] : flip_pass.flipped()) mesh.flip(HalfEdgeMesh::edge(mesh.find_halfedge(live[x], live[y])));
   for (const Index i : movable) mesh.set_position(live[i], dense.position(i));
