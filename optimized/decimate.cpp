@@ -63,12 +63,14 @@ constexpr std::size_t kMinVerticesPerThread = 16384;
 
 class Decimator {
  public:
-  Decimator(HalfEdgeMesh& mesh, const DecimateOptions& options, const numeric::SurfaceStars& surface)
+  // `valences`: mesh.valences(), every live one in 5..7.
+  Decimator(HalfEdgeMesh& mesh, const DecimateOptions& options, const numeric::SurfaceStars& surface,
+            const std::vector<Index>& valences)
       : mesh_(mesh), options_(options), surface_(surface), queue_(mesh.edge_slots()) {
     const Index slots = mesh_.vertex_slots();
     quadrics_.resize(slots);
     correspondence_.assign(slots, 0);
-    valence_.assign(slots, 0);
+    valence_.assign(valences.begin(), valences.end());
     slack_.assign(slots, 0.0);
     region_mark_.assign(slots, 0);
     double reach = 0.0;
@@ -82,7 +84,6 @@ class Decimator {
       double far = 0.0;
       for (auto v = static_cast<Index>(begin); v < end; ++v) {
         if (!mesh_.vertex_live(v)) continue;
-        valence_[v] = static_cast<std::uint8_t>(mesh_.valence(v));
         quadrics_[v] = initial_quadric(v);
         correspondence_[v] = surface_.nearest_star_vertex(position(v));
         const Vec3& p = position(v);
@@ -572,16 +573,18 @@ class Decimator {
 
 DecimateResult decimate(HalfEdgeMesh& mesh, const DecimateOptions& options) {
   check_decimate_options(options);
+  // One sequential pass over the half-edges instead of a walk around every vertex.
+  const std::vector<Index> valences = mesh.valences();
   for (Index v = 0; v < mesh.vertex_slots(); ++v) {
     if (!mesh.vertex_live(v)) continue;
-    const Index valence = mesh.valence(v);
-    if (valence < 5 || valence > 7) {
-      throw std::invalid_argument("decimate: vertex " + std::to_string(v) + " has valence " + std::to_string(valence));
+    if (valences[v] < 5 || valences[v] > 7) {
+      throw std::invalid_argument("decimate: vertex " + std::to_string(v) + " has valence " +
+                                  std::to_string(valences[v]));
     }
   }
-  if (options.surface != nullptr) return Decimator(mesh, options, options.surface->stars()).run();
+  if (options.surface != nullptr) return Decimator(mesh, options, options.surface->stars(), valences).run();
   const numeric::SurfaceStars own_surface(mesh.to_soup());
-  return Decimator(mesh, options, own_surface).run();
+  return Decimator(mesh, options, own_surface, valences).run();
 }
 
 }  // namespace mesh567::optimized
