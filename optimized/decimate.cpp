@@ -230,9 +230,14 @@ class Decimator {
     return queued.a == a && queued.b == b ? &queue_.value(e).projected : nullptr;
   }
 
-  // §4.3 rules 1-2 for the edge of h = a -> b, a < b.
+  // §4.3 rules 1-2 for the edge of h = a -> b, a < b. Most edges an operation touches fail rule 1 (every
+  // 6-6 edge does), so rule 1 is tested alone first (opposite valences of 6 pass rule 2), before the
+  // opposite vertices, two dependent loads each, are looked up.
   bool valences_allow(Index h) const {
-    return collapse_valences_allowed(valence_[mesh_.tail(h)], valence_[mesh_.tip(h)], valence_[mesh_.opposite(h)],
+    const unsigned da = valence_[mesh_.tail(h)];
+    const unsigned db = valence_[mesh_.tip(h)];
+    if (!collapse_valences_allowed(da, db, 6, 6)) return false;
+    return collapse_valences_allowed(da, db, valence_[mesh_.opposite(h)],
                                      valence_[mesh_.opposite(HalfEdgeMesh::twin(h))]);
   }
 
