@@ -58,6 +58,32 @@ struct Queued {
 // which the key's endpoints reveal.
 enum class Reuse : bool { kNo, kQueued };
 
+// regularity_factor for every valence quadruple an allowed collapse can have, computed once by
+// regularity_factor itself (so the same bits): the factor is part of every unsettled key, and
+// std::ldexp is a library call.
+class RegularityTable {
+ public:
+  explicit RegularityTable(unsigned regularity_weight) : weight_(regularity_weight) {
+    for (unsigned i = 0; i < factor_.size(); ++i) {
+      factor_[i] = regularity_factor(kLowest + (i >> 6U), kLowest + ((i >> 4U) & 3U), kLowest + ((i >> 2U) & 3U),
+                                     kLowest + (i & 3U), weight_);
+    }
+  }
+  double factor(unsigned da, unsigned db, unsigned du1, unsigned du2) const {
+    const unsigned ia = da - kLowest;
+    const unsigned ib = db - kLowest;
+    const unsigned iu1 = du1 - kLowest;
+    const unsigned iu2 = du2 - kLowest;
+    if ((ia | ib | iu1 | iu2) > 3U) return regularity_factor(da, db, du1, du2, weight_);
+    return factor_[(ia << 6U) | (ib << 4U) | (iu1 << 2U) | iu2];
+  }
+
+ private:
+  static constexpr unsigned kLowest = 5;  // valences 5..8, two bits each
+  unsigned weight_;
+  std::array<double, 256> factor_{};
+};
+
 // Below this many vertices per range a thread costs more than it saves.
 constexpr std::size_t kMinVerticesPerThread = 16384;
 
@@ -66,7 +92,11 @@ class Decimator {
   // `valences`: mesh.valences(), every live one in 5..7.
   Decimator(HalfEdgeMesh& mesh, const DecimateOptions& options, const numeric::SurfaceStars& surface,
             const std::vector<Index>& valences)
-      : mesh_(mesh), options_(options), surface_(surface), queue_(mesh.edge_slots()) {
+      : mesh_(mesh),
+        options_(options),
+        surface_(surface),
+        regularity_table_(options.regularity_weight),
+        queue_(mesh.edge_slots()) {
     const Index slots = mesh_.vertex_slots();
     quadrics_.resize(slots);
     correspondence_.assign(slots, 0);
@@ -243,8 +273,8 @@ class Decimator {
 
   // §4.3's regularity factor of the edge of h.
   double regularity(Index h) const {
-    return regularity_factor(valence_[mesh_.tail(h)], valence_[mesh_.tip(h)], valence_[mesh_.opposite(h)],
-                             valence_[mesh_.opposite(HalfEdgeMesh::twin(h))], options_.regularity_weight);
+    return regularity_table_.factor(valence_[mesh_.tail(h)], valence_[mesh_.tip(h)], valence_[mesh_.opposite(h)],
+                                    valence_[mesh_.opposite(HalfEdgeMesh::twin(h))]);
   }
 
   // A lower bound of the key evaluate() would give the edge of h = a -> b, a < b, if allowed: its cost
@@ -561,6 +591,7 @@ class Decimator {
   HalfEdgeMesh& mesh_;
   const DecimateOptions& options_;
   const numeric::SurfaceStars& surface_;
+  const RegularityTable regularity_table_;
   std::vector<Quadric> quadrics_;
   std::vector<VertexIndex> correspondence_;
   std::vector<std::uint8_t> valence_;  // 5..7 throughout, 8 at most for a moment
