@@ -84,6 +84,9 @@ class RegularityTable {
   std::array<double, 256> factor_{};
 };
 
+// The most faces around a vertex that the constructor's scratch space holds (valences are 5..7).
+constexpr std::size_t kMostFans = 16;
+
 // Below this many vertices per range a thread costs more than it saves.
 constexpr std::size_t kMinVerticesPerThread = 16384;
 
@@ -153,24 +156,33 @@ class Decimator {
   // §4.2: the face quadrics of v's faces summed in ascending order of their sorted corner triples.
   // Also sets v's slack (quadric_floor.hpp).
   Quadric initial_quadric(Index v) {
-    std::array<std::pair<std::array<Index, 3>, Quadric>, 8> faces{};
+    // The faces are ordered by their small keys first and their quadrics computed in that order: sorting
+    // (key, quadric) pairs moved 92 bytes per swap and zeroed the whole array for every vertex.
+    struct StarFace {
+      std::array<Index, 3> sorted;
+      std::array<Index, 3> corners;  // canonical
+    };
+    std::array<StarFace, kMostFans> faces;
     std::size_t count = 0;
     const Index start = mesh_.out(v);
     Index g = start;
     do {
+      MESH567_OPT_ASSERT(count < faces.size(), "valence above 16 during decimation");
       const std::array<Index, 3> c = canonical(v, mesh_.tip(g), mesh_.opposite(g));
       std::array<Index, 3> sorted = c;
       std::sort(sorted.begin(), sorted.end());
-      faces[count++] = {sorted, numeric::face_quadric(position(c[0]), position(c[1]), position(c[2]))};
+      faces[count++] = {sorted, c};
       g = mesh_.rotate(g);
     } while (g != start);
     std::sort(faces.begin(), faces.begin() + static_cast<std::ptrdiff_t>(count),
-              [](const auto& l, const auto& r) { return l.first < r.first; });
+              [](const StarFace& l, const StarFace& r) { return l.sorted < r.sorted; });
     Quadric sum;
     double face_entries = 0.0;
     for (std::size_t i = 0; i < count; ++i) {
-      sum = sum + faces[i].second;
-      face_entries += numeric::max_abs_entry(faces[i].second);
+      const std::array<Index, 3>& c = faces[i].corners;
+      const Quadric face = numeric::face_quadric(position(c[0]), position(c[1]), position(c[2]));
+      sum = sum + face;
+      face_entries += numeric::max_abs_entry(face);
     }
     slack_[v] = numeric::summed_slack(face_entries);
     return sum;
