@@ -104,6 +104,18 @@ VertexIndex NearestVertexGrid::nearest(const Vec3& query) const {
     if (reach == std::numeric_limits<double>::infinity()) return best;
     reach -= 1e-6 * cell_size_;
     if (reach > 0.0 && best_distance2 < reach * reach) return best;
+    if (best_distance2 == std::numeric_limits<double>::infinity()) continue;
+    // A point as near as the best so far lies within sqrt(best_distance2) of the query along every axis,
+    // so in the block of cells that the box of that half-width touches (cell_of is monotone; the margins
+    // cover the rounding of the square root, of the distances and of cell_of). Searching that block,
+    // usually a few cells where the next ring would be 26, ends the query.
+    const double half = std::sqrt(best_distance2) * (1.0 + 1e-6) + 1e-6 * cell_size_;
+    const Cell low = cell_of(query - Vec3{half, half, half});
+    const Cell high = cell_of(query + Vec3{half, half, half});
+    for (std::int64_t x = low[0]; x <= high[0]; ++x) {
+      for (std::int64_t y = low[1]; y <= high[1]; ++y) visit_column(x, y, low[2], high[2]);
+    }
+    return best;
   }
 }
 
