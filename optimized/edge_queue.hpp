@@ -31,10 +31,10 @@ struct EdgeKey {
 template <class Value>
 class EdgeQueue {
  public:
-  explicit EdgeQueue(Index edge_slots) : position_(edge_slots, kAbsent), queued_((edge_slots + 63) / 64, 0) {}
+  explicit EdgeQueue(Index edge_slots) : position_(edge_slots, kAbsent) {}
 
   bool empty() const { return heap_.empty(); }
-  bool contains(Index e) const { return ((queued_[e >> 6U] >> (e & 63U)) & 1U) != 0; }
+  bool contains(Index e) const { return position_[e] != kAbsent; }
   const EdgeKey& key(Index e) const { return heap_[position_[e]].key; }
   //! The value stored with e. Precondition: contains(e).
   const Value& value(Index e) const { return values_[heap_[position_[e]].slot]; }
@@ -57,7 +57,6 @@ class EdgeQueue {
     }
     heap_.push_back({key, e, take_slot(value)});
     position_[e] = static_cast<Index>(heap_.size() - 1);
-    mark(e, true);
     sift_up(position_[e]);
   }
 
@@ -66,7 +65,6 @@ class EdgeQueue {
     if (!contains(e)) return;
     const Index at = position_[e];
     position_[e] = kAbsent;
-    mark(e, false);
     free_slots_.push_back(heap_[at].slot);
     if (at + 1 == heap_.size()) {
       heap_.pop_back();
@@ -85,10 +83,7 @@ class EdgeQueue {
   //! Replaces the whole content by `entries` (edge, key), each edge at most once, with values[i] stored
   //! for entries[i]. O(E).
   void assign(std::vector<std::pair<Index, EdgeKey>> entries, std::vector<Value> values) {
-    for (const Entry& entry : heap_) {
-      position_[entry.edge] = kAbsent;
-      mark(entry.edge, false);
-    }
+    for (const Entry& entry : heap_) position_[entry.edge] = kAbsent;
     heap_.clear();
     free_slots_.clear();
     values_ = std::move(values);
@@ -97,10 +92,7 @@ class EdgeQueue {
       heap_.push_back({entries[i].second, entries[i].first, static_cast<Index>(i)});
     }
     entries = {};
-    for (std::size_t i = 0; i < heap_.size(); ++i) {
-      position_[heap_[i].edge] = static_cast<Index>(i);
-      mark(heap_[i].edge, true);
-    }
+    for (std::size_t i = 0; i < heap_.size(); ++i) position_[heap_[i].edge] = static_cast<Index>(i);
     for (std::size_t i = heap_.size() / kArity + 1; i-- > 0;) {
       if (i < heap_.size()) sift_down(static_cast<Index>(i));
     }
@@ -116,11 +108,6 @@ class EdgeQueue {
   static constexpr Index kArity = 4;
 
   static Index parent(Index at) { return (at - 1) / kArity; }
-
-  void mark(Index e, bool queued) {
-    const std::uint64_t bit = std::uint64_t{1} << (e & 63U);
-    queued_[e >> 6U] = queued ? (queued_[e >> 6U] | bit) : (queued_[e >> 6U] & ~bit);
-  }
 
   Index take_slot(const Value& value) {
     if (free_slots_.empty()) {
@@ -169,9 +156,6 @@ class EdgeQueue {
 
   std::vector<Entry> heap_;
   std::vector<Index> position_;
-  // One bit per edge slot, set while the edge is queued: most edges an operation touches are not queued
-  // (their valences forbid a collapse), and 1/32 of position_'s memory answers that from cache.
-  std::vector<std::uint64_t> queued_;
   std::vector<Value> values_;
   std::vector<Index> free_slots_;
 };
