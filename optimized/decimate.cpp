@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <utility>
 
 #include "core/canonical_triangle.hpp"
 #include "core/decimation_rules.hpp"
@@ -92,18 +93,20 @@ constexpr std::size_t kMinVerticesPerThread = 16384;
 
 class Decimator {
  public:
-  // `valences`: mesh.valences(), every live one in 5..7.
+  // `valences`: mesh.valences(), every live one in 5..7; released once copied, before the large arrays
+  // are allocated, so that it does not add to the peak memory.
   Decimator(HalfEdgeMesh& mesh, const DecimateOptions& options, const numeric::SurfaceStars& surface,
-            const std::vector<Index>& valences)
+            std::vector<Index> valences)
       : mesh_(mesh),
         options_(options),
         surface_(surface),
         regularity_table_(options.regularity_weight),
         queue_(mesh.edge_slots()) {
+    valence_.assign(valences.begin(), valences.end());
+    std::vector<Index>().swap(valences);
     const Index slots = mesh_.vertex_slots();
     quadrics_.resize(slots);
     correspondence_.assign(slots, 0);
-    valence_.assign(valences.begin(), valences.end());
     slack_.assign(slots, 0.0);
     region_mark_.assign(slots, 0);
     double reach = 0.0;
@@ -622,7 +625,7 @@ class Decimator {
 DecimateResult decimate(HalfEdgeMesh& mesh, const DecimateOptions& options) {
   check_decimate_options(options);
   // One sequential pass over the half-edges instead of a walk around every vertex.
-  const std::vector<Index> valences = mesh.valences();
+  std::vector<Index> valences = mesh.valences();
   for (Index v = 0; v < mesh.vertex_slots(); ++v) {
     if (!mesh.vertex_live(v)) continue;
     if (valences[v] < 5 || valences[v] > 7) {
@@ -630,9 +633,11 @@ DecimateResult decimate(HalfEdgeMesh& mesh, const DecimateOptions& options) {
                                   std::to_string(valences[v]));
     }
   }
-  if (options.surface != nullptr) return Decimator(mesh, options, options.surface->stars(), valences).run();
+  if (options.surface != nullptr) {
+    return Decimator(mesh, options, options.surface->stars(), std::move(valences)).run();
+  }
   const numeric::SurfaceStars own_surface(mesh.to_soup());
-  return Decimator(mesh, options, own_surface, valences).run();
+  return Decimator(mesh, options, own_surface, std::move(valences)).run();
 }
 
 }  // namespace mesh567::optimized
