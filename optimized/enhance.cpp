@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "core/canonical_triangle.hpp"
+#include "core/crease_vertices.hpp"
 #include "core/numeric/face_geometry.hpp"
 #include "core/numeric/star_landing.hpp"
 #include "core/numeric/surface_normals.hpp"
@@ -188,11 +190,16 @@ class FlipPass {
 }  // namespace
 
 EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, const EnhanceOptions& options) {
-  if (!std::isfinite(options.speed) || !std::isfinite(options.flip_flatness) || options.iterations < 0) {
-    throw std::invalid_argument("enhance: speed and flip_flatness must be finite and iterations non-negative");
+  if (!std::isfinite(options.speed) || !std::isfinite(options.slide_speed) || !std::isfinite(options.flip_flatness) ||
+      options.iterations < 0) {
+    throw std::invalid_argument(
+        "enhance: speed, slide_speed and flip_flatness must be finite and iterations non-negative");
   }
   const std::vector<bool>& input_feature = input_surface.features();
+  const std::vector<std::optional<CreaseEnds>>& input_crease = input_surface.creases();
   const Index slots = mesh.vertex_slots();
+  // A feature vertex either stays (fixed) or slides along its crease (§5.2).
+  std::vector<bool> feature(slots, false);
   std::vector<bool> fixed(slots, false);
   EnhanceResult result;
   for (Index v = 0; v < slots; ++v) {
@@ -201,8 +208,13 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
       throw std::invalid_argument("enhance: feature vertex " + std::to_string(v) +
                                   " is not at its input position (pin features during decimation)");
     }
-    fixed[v] = true;
-    ++result.fixed_vertices;
+    feature[v] = true;
+    if (input_crease[v]) {
+      ++result.sliding_vertices;
+    } else {
+      fixed[v] = true;
+      ++result.fixed_vertices;
+    }
   }
 
   // With no iteration there is no flip pass either (§5.5): nothing to copy, land or relax.
@@ -219,18 +231,20 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
   for (Index v = 0; v < slots; ++v) {
     if (mesh.vertex_live(v)) live.push_back(v);
   }
+  // movable: the dense indices of the vertices that are not fixed, ascending; crease[i] the slide
+  // domain's ends of movable[i] when it is a crease vertex, whose correspondence is its own input vertex.
   std::vector<Index> movable;
+  std::vector<std::optional<CreaseEnds>> crease;
   std::vector<VertexIndex> correspondence(live.size(), 0);
   for (Index i = 0; i < live.size(); ++i) {
-    if (fixed[live[i]]) {
-      correspondence[i] = live[i];
-    } else {
-      movable.push_back(i);
-    }
+    if (feature[live[i]]) correspondence[i] = live[i];
+    if (fixed[live[i]]) continue;
+    movable.push_back(i);
+    crease.push_back(feature[live[i]] ? input_crease[live[i]] : std::nullopt);
   }
   parallel_for(movable.size(), options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
-      correspondence[movable[i]] = numeric::land_near(stars, dense.position(movable[i])).corner;
+      if (!crease[i]) correspondence[movable[i]] = numeric::land_near(stars, dense.position(movable[i])).corner;
     }
   });
 
@@ -255,6 +269,11 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
           ring.push_back(dense.tip(h));
           h = dense.rotate(h);
         } while (h != first);
+        if (crease[i]) {
+          proposed[i] =
+              slide_proposal(ring, dense.positions(), v, correspondence[v], *crease[i], stars, options.slide_speed);
+          continue;
+        }
         const numeric::StarLanding landing = relaxation_proposal(ring, dense.positions(), v, correspondence[v],
                                                                  normals[correspondence[v]], stars, options.speed);
         proposed[i] = landing.point;
@@ -273,10 +292,10 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
         return worst_cosine(faces, v, x, accepted) <= worst_cosine(faces, v, accepted[v], accepted);
       };
       Vec3 position = accepted[v];
-      if (!accept_move(stars, proposed[i], proposed_correspondence[i], position, correspondence[v], safe,
-                       keeps_angles)) {
-        ++result.rejected_moves;
-      }
+      const bool taken = crease[i] ? accept_slide(proposed[i], correspondence[v], position, safe, keeps_angles)
+                                   : accept_move(stars, proposed[i], proposed_correspondence[i], position,
+                                                 correspondence[v], safe, keeps_angles);
+      if (!taken) ++result.rejected_moves;
       dense.set_position(v, position);
     }
     ++result.iterations;

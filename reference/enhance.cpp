@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/canonical_triangle.hpp"
+#include "core/crease_vertices.hpp"
 #include "core/numeric/face_geometry.hpp"
 #include "core/numeric/star_landing.hpp"
 #include "core/numeric/surface_normals.hpp"
@@ -143,12 +145,17 @@ std::size_t flip_pass(Mesh& mesh, const std::vector<VertexIndex>& correspondence
 }  // namespace
 
 EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const EnhanceOptions& options) {
-  if (!std::isfinite(options.speed) || !std::isfinite(options.flip_flatness) || options.iterations < 0) {
-    throw std::invalid_argument("enhance: speed and flip_flatness must be finite and iterations non-negative");
+  if (!std::isfinite(options.speed) || !std::isfinite(options.slide_speed) || !std::isfinite(options.flip_flatness) ||
+      options.iterations < 0) {
+    throw std::invalid_argument(
+        "enhance: speed, slide_speed and flip_flatness must be finite and iterations non-negative");
   }
   const std::vector<bool>& input_feature = input_surface.features();
+  const std::vector<std::optional<CreaseEnds>>& input_crease = input_surface.creases();
   const std::size_t slots = mesh.n_vertices();
+  // A feature vertex either stays (fixed) or slides along its crease (crease): ALGORITHM.md 5.2.
   std::vector<bool> fixed(slots, false);
+  std::vector<std::optional<CreaseEnds>> crease(slots);
   EnhanceResult result;
   for (const VH v : mesh.vertices()) {
     const std::size_t i = static_cast<std::size_t>(v.idx());
@@ -157,8 +164,13 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
       throw std::invalid_argument("enhance: feature vertex " + std::to_string(i) +
                                   " is not at its input position (pin features during decimation)");
     }
-    fixed[i] = true;
-    ++result.fixed_vertices;
+    if (input_crease[i]) {
+      crease[i] = input_crease[i];
+      ++result.sliding_vertices;
+    } else {
+      fixed[i] = true;
+      ++result.fixed_vertices;
+    }
   }
 
   const numeric::SurfaceStars& stars = input_surface.stars();
@@ -166,8 +178,8 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
   std::vector<VertexIndex> correspondence(slots, 0);
   for (const VH v : mesh.vertices()) {
     const std::size_t i = static_cast<std::size_t>(v.idx());
-    correspondence[i] =
-        fixed[i] ? static_cast<VertexIndex>(i) : numeric::land_near(stars, to_vec3(mesh.point(v))).corner;
+    correspondence[i] = fixed[i] || crease[i] ? static_cast<VertexIndex>(i)
+                                              : numeric::land_near(stars, to_vec3(mesh.point(v))).corner;
   }
 
   // Every proposal is computed from the positions and correspondences at the start of the iteration
@@ -187,6 +199,12 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
       if (fixed[i]) continue;
       ring.clear();
       for (const VH w : mesh.vv_range(v)) ring.push_back(static_cast<VertexIndex>(w.idx()));
+      if (crease[i]) {
+        proposed[i] = slide_proposal(ring, start, static_cast<VertexIndex>(i), correspondence[i], *crease[i], stars,
+                                     options.slide_speed);
+        proposed_correspondence[i] = correspondence[i];
+        continue;
+      }
       const numeric::StarLanding landing = relaxation_proposal(ring, start, static_cast<VertexIndex>(i), correspondence[i],
                                                                normals[correspondence[i]], stars, options.speed);
       proposed[i] = landing.point;
@@ -203,10 +221,10 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
       const auto keeps_angles = [&](const Vec3& x) {
         return worst_cosine(mesh, v, x, accepted) <= worst_cosine(mesh, v, accepted[i], accepted);
       };
-      if (!accept_move(stars, proposed[i], proposed_correspondence[i], accepted[i], correspondence[i], safe,
-                       keeps_angles)) {
-        ++result.rejected_moves;
-      }
+      const bool taken = crease[i] ? accept_slide(proposed[i], correspondence[i], accepted[i], safe, keeps_angles)
+                                   : accept_move(stars, proposed[i], proposed_correspondence[i], accepted[i],
+                                                 correspondence[i], safe, keeps_angles);
+      if (!taken) ++result.rejected_moves;
     }
     for (const VH v : mesh.vertices()) {
       const std::size_t i = static_cast<std::size_t>(v.idx());

@@ -1,8 +1,9 @@
 #pragma once
 //! Phase 5 of the pipeline: valence-safe edge flips that raise angles or regularise valences, interleaved
 //! with tangential Laplacian relaxation and back-projection onto the input surface, guarded so that no
-//! face turns to face into the surface and no star's smallest angle shrinks, feature vertices held fixed
-//! (ALGORITHM.md, section 5, is the normative text).
+//! face turns to face into the surface and no star's smallest angle shrinks, feature vertices on one crease
+//! line sliding along it and the other feature vertices held fixed (ALGORITHM.md, section 5, is the
+//! normative text).
 
 #include "core/phases/enhance.hpp"
 #include "core/phases/input_surface.hpp"
@@ -16,9 +17,11 @@ using mesh567::EnhanceResult;
 //! Relaxes and back-projects every live vertex of `mesh` onto `input_surface`, except the feature
 //! vertices: pipeline vertex i is one when i < input vertex count and input_surface.features()[i]; the
 //! conversion phases keep input vertex i as vertex i at its input position, and decimation keeps it
-//! there when it is pinned (DecimateOptions::pinned). Every vertex has a correspondence, an input vertex
-//! whose star it lies on; a face is upright when it faces along the sum of its corners' input vertex
-//! normals there (ALGORITHM.md 5.4). Each iteration first flips, in ascending vertex-pair order, every
+//! there when it is pinned (DecimateOptions::pinned). A feature vertex that is a crease vertex
+//! (input_surface.creases()[i]) moves toward its neighbours' centroid at slide_speed, but only to the
+//! nearest point of its two input crease edges (5.5.2); the other feature vertices stay fixed. Every
+//! vertex has a correspondence, an input vertex whose star it lies on; a face is upright when it faces
+//! along the sum of its corners' input vertex normals there (ALGORITHM.md 5.4). Each iteration first flips, in ascending vertex-pair order, every
 //! edge whose flip keeps all valences in 5..7, stays flat and upright and raises the smaller minimum angle
 //! of its two faces or brings the valences of its four vertices nearer 6 (5.5.1; one more pass follows
 //! the last iteration); then it proposes every move from the state at its start and accepts them in
@@ -27,11 +30,12 @@ using mesh567::EnhanceResult;
 //! star's smallest angle smaller, is replaced by the projection of the vertex's current position, or
 //! refused (counted in rejected_moves).
 //! Guarantees: the vertex set and face count are kept and only flips change the face list, so a 5-6-7
-//! mesh stays 5-6-7 with the same genus; feature vertices are bitwise unmoved; no accepted move or flip
+//! mesh stays 5-6-7 with the same genus; fixed feature vertices are bitwise unmoved and crease vertices
+//! stay on their crease edges; no accepted move or flip
 //! makes a face degenerate, hence a mesh that validate() accepts stays valid; the number of reversed
 //! faces never increases (so a mesh with none keeps none). A vertex that ever moved lies on an input triangle
 //! (up to the rounding of the closest-point formula); one whose moves were all refused keeps its position.
-//! Throws std::invalid_argument when a feature vertex is not at its input position, speed or
+//! Throws std::invalid_argument when a feature vertex is not at its input position, speed, slide_speed or
 //! flip_flatness is not finite or iterations is negative (the input surface was validated when it was analysed).
 //! O(V log V) to find the first correspondences, then O(V log V) per iteration (the flip pass sorts the edges).
 EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const EnhanceOptions& options = {});

@@ -1,6 +1,8 @@
 #pragma once
 //! Enhancement's decision for one vertex in the acceptance pass (ALGORITHM.md §5.5.2), written once for
 //! both implementations: the order of the candidates lives here, the tests on the mesh in the callers.
+//! A crease vertex has one candidate only (accept_slide): the projection of where it is onto the star of
+//! its input vertex would keep it on the input surface but could take it off its crease.
 
 #include "core/numeric/star_landing.hpp"
 #include "core/numeric/surface_stars.hpp"
@@ -25,6 +27,17 @@ bool accept_move(const numeric::SurfaceStars& stars, const Vec3& proposed_point,
   if (!is_safe(projection.point, projection.corner)) return false;
   position = projection.point;
   correspondence = projection.corner;
+  return true;
+}
+
+//! Moves a crease vertex at `position`, whose correspondence is its input vertex `input_vertex`, to
+//! `proposed_point` when `is_safe(proposed_point, input_vertex)` and `keeps_angles(proposed_point)` hold;
+//! otherwise returns false and leaves `position` (a rejected move).
+template <class IsSafe, class KeepsAngles>
+bool accept_slide(const Vec3& proposed_point, VertexIndex input_vertex, Vec3& position, IsSafe is_safe,
+                  KeepsAngles keeps_angles) {
+  if (!is_safe(proposed_point, input_vertex) || !keeps_angles(proposed_point)) return false;
+  position = proposed_point;
   return true;
 }
 

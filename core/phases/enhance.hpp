@@ -11,6 +11,10 @@ struct EnhanceOptions {
   //! Each relaxation moves a vertex this fraction of the way to its neighbours' centroid, within the plane
   //! normal to the input surface at the vertex's correspondence.
   double speed = 0.5;
+  //! The same fraction for a crease vertex's step along its crease (ALGORITHM.md 5.5.2): slower than
+  //! `speed` because the faster slide, measured on CGAL's CAD meshes, gained no angle and lost Hausdorff
+  //! distance.
+  double slide_speed = 0.25;
   //! Number of flip-then-relax iterations; one more flip pass follows the last (ALGORITHM.md 5.5).
   int iterations = 10;
   //! A flip needs the unit normals of its two faces, and of the two faces it makes against each of them,
@@ -27,10 +31,14 @@ struct EnhanceOptions {
 
 struct EnhanceResult {
   std::size_t iterations = 0;
-  //! Live pipeline vertices held fixed because they are input feature vertices.
+  //! Live pipeline vertices held fixed because they are input feature vertices other than crease vertices
+  //! (ALGORITHM.md 5.2).
   std::size_t fixed_vertices = 0;
+  //! Live pipeline vertices that are input crease vertices, free to slide along their two crease edges.
+  std::size_t sliding_vertices = 0;
   //! (vertex, iteration) pairs in which the guard refused both the relaxed-and-projected position and the
-  //! projection of the vertex's current position, so the vertex stayed where it was.
+  //! projection of the vertex's current position, or a crease vertex's slide, so the vertex stayed where
+  //! it was.
   std::size_t rejected_moves = 0;
   //! Edges flipped to raise the smaller minimum angle of their two faces or to bring their four vertices'
   //! valences nearer 6 (ALGORITHM.md 5.5.1 rule 6), over all flip passes.

@@ -26,6 +26,7 @@ InputSurface::InputSurface(const TriangleSoup& soup, double rigidity)
     : InputSurface(soup, validate_input(soup), rigidity) {}
 
 InputSurface::InputSurface(const TriangleSoup& soup, const ValidationReport& validation, double rigidity)
-    : stars_(validated(soup, validation, rigidity)), features_(feature_vertices(soup, rigidity)), rigidity_(rigidity) {}
+    : stars_(validated(soup, validation, rigidity)), features_(feature_vertices(soup, rigidity)),
+      creases_(crease_vertices(soup, rigidity)), rigidity_(rigidity) {}
 
 }  // namespace mesh567

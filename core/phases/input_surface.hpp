@@ -1,10 +1,12 @@
 #pragma once
 //! The input surface as decimation and enhancement use it (ALGORITHM.md §4.2, §5.2–5.3), analysed once
-//! per run and handed to both phases: its validation, its surface stars (with the nearest-vertex grid)
-//! and its feature vertices.
+//! per run and handed to both phases: its validation, its surface stars (with the nearest-vertex grid),
+//! its feature vertices and which of them are crease vertices.
 
+#include <optional>
 #include <vector>
 
+#include "core/crease_vertices.hpp"
 #include "core/numeric/surface_stars.hpp"
 #include "core/triangle_soup.hpp"
 #include "core/validate.hpp"
@@ -25,11 +27,15 @@ class InputSurface {
   const std::vector<Vec3>& positions() const { return stars_.positions(); }
   //! feature_vertices(soup, rigidity) (core/feature_vertices.hpp): one flag per input vertex.
   const std::vector<bool>& features() const { return features_; }
+  //! crease_vertices(soup, rigidity) (core/crease_vertices.hpp): one entry per input vertex, the ends of
+  //! its slide domain when it is a crease vertex.
+  const std::vector<std::optional<CreaseEnds>>& creases() const { return creases_; }
   double rigidity() const { return rigidity_; }
 
  private:
   numeric::SurfaceStars stars_;
   std::vector<bool> features_;
+  std::vector<std::optional<CreaseEnds>> creases_;
   double rigidity_;
 };
 

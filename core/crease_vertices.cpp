@@ -1,0 +1,48 @@
+#include "core/crease_vertices.hpp"
+
+#include <algorithm>
+#include <utility>
+
+#include "core/canonical_triangle.hpp"
+#include "core/numeric/face_geometry.hpp"
+
+namespace mesh567 {
+
+std::vector<std::optional<CreaseEnds>> crease_vertices(const TriangleSoup& input_surface, double rigidity) {
+  // Each face's unit normal under both of its half-edges' undirected keys: after sorting, the two faces
+  // of an edge are adjacent entries.
+  struct Side {
+    VertexIndex a;
+    VertexIndex b;
+    Vec3 normal;
+  };
+  std::vector<Side> sides;
+  sides.reserve(3 * input_surface.triangles.size());
+  for (const Triangle& face : input_surface.triangles) {
+    const Triangle t = canonical(face);
+    const Vec3 n = numeric::unit_normal(input_surface.positions[t[0]], input_surface.positions[t[1]],
+                                        input_surface.positions[t[2]]);
+    for (std::size_t k = 0; k < 3; ++k) {
+      const VertexIndex u = t[k], w = t[(k + 1) % 3];
+      sides.push_back({std::min(u, w), std::max(u, w), n});
+    }
+  }
+  std::sort(sides.begin(), sides.end(),
+            [](const Side& l, const Side& r) { return std::pair(l.a, l.b) < std::pair(r.a, r.b); });
+  std::vector<std::vector<VertexIndex>> ends(input_surface.positions.size());
+  for (std::size_t i = 0; i + 1 < sides.size(); i += 2) {
+    const Side& first = sides[i];
+    const Side& second = sides[i + 1];
+    if (!(dot(first.normal, second.normal) < rigidity)) continue;
+    ends[first.a].push_back(first.b);
+    ends[first.b].push_back(first.a);
+  }
+  std::vector<std::optional<CreaseEnds>> crease(input_surface.positions.size());
+  for (std::size_t v = 0; v < ends.size(); ++v) {
+    if (ends[v].size() != 2) continue;
+    crease[v] = CreaseEnds{std::min(ends[v][0], ends[v][1]), std::max(ends[v][0], ends[v][1])};
+  }
+  return crease;
+}
+
+}  // namespace mesh567
