@@ -6,14 +6,17 @@
 // collapses and flips (same output soup bit for bit, same counts, same stop reason); its own checking
 // mode (every cached cost against a fresh evaluation after every operation) passes; the result stays
 // a valid 5-6-7 mesh of the same Euler characteristic; enhancement then moves every vertex to the
-// same bits, with the same guard decisions.
+// same bits, with the same guard decisions, crease vertices sliding (generated meshes, boxes whose edge
+// vertices are all crease vertices, and CGAL's CAD meshes anchor, joint and u).
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
+#include <iostream>
 #include <limits>
 
 #include "core/feature_vertices.hpp"
+#include "core/remesh_options.hpp"
 #include "core/validate.hpp"
 #include "optimized/decimate.hpp"
 #include "optimized/enhance.hpp"
@@ -21,8 +24,10 @@
 #include "reference/decimate.hpp"
 #include "reference/enhance.hpp"
 #include "verify/optimized/differential.hpp"
+#include "verify/optimized/real_meshes.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
 #include "verify/support/mesh_invariants.hpp"
+#include "verify/support/sharp_box.hpp"
 
 namespace mesh567::optimized {
 namespace {
@@ -148,11 +153,14 @@ TEST(OptimizedDecimation, RejectsValencesOutside567) {
   EXPECT_THROW(decimate(octahedron), std::invalid_argument);
 }
 
-RC_GTEST_PROP(OptimizedEnhancement, MatchesReference, ()) {
-  Setup s = generate(rc::gen::resize(verify::property_size(25), verify::any_mesh()), true);
-  TriangleSoup decimated;
-  RC_ASSERT(compare_decimation(s, false, &decimated) == "");
-  // Enhancement needs the pipeline's vertex numbering, i.e. the decimated mesh with its tombstones.
+struct Enhanced {
+  EnhanceResult report;
+  std::size_t slid = 0;  // crease vertices away from their input positions afterwards
+};
+
+// Decimates s.mesh on both sides (the pipeline's vertex numbering, tombstones kept), enhances both over
+// s.input at rigidity 0.15 with `options`; returns the first difference. *out gets the optimized side's.
+std::string compare_enhancement(const Setup& s, const EnhanceOptions& options, Enhanced* out) {
   reference::Mesh ref = reference::to_openmesh(s.mesh);
   reference::DecimateOptions ro;
   ro.target_faces = s.target;
@@ -170,17 +178,71 @@ RC_GTEST_PROP(OptimizedEnhancement, MatchesReference, ()) {
   oo.regularity_weight = s.regularity;
   decimate(opt, oo);
 
-  EnhanceOptions options;
-  options.iterations = *rc::gen::inRange(0, 12);
-  options.speed = *rc::gen::element(0.1, 0.3, 0.5, 1.0);
-  options.flip_flatness = *rc::gen::element(0.5, 0.9, 0.99);
   const InputSurface surface(s.input, 0.15);
   const EnhanceResult rr = reference::enhance(ref, surface, options);
   const EnhanceResult orr = enhance(opt, surface, options);
-  RC_ASSERT(verify::first_difference(opt.to_soup(), reference::to_soup(ref)) == "");
-  RC_ASSERT(orr == rr);
-  RC_CLASSIFY(orr.rejected_moves > 0, "some move rejected by the guard");
-  RC_CLASSIFY(orr.flips > 0, "some edge flipped");
+  if (auto d = verify::first_difference(opt.to_soup(), reference::to_soup(ref)); !d.empty()) return d;
+  if (orr != rr) return "enhancement report differs";
+  out->report = orr;
+  out->slid = 0;
+  for (Index v = 0; v < opt.vertex_slots() && v < s.input.positions.size(); ++v) {
+    if (opt.vertex_live(v) && surface.creases()[v] && opt.position(v) != s.input.positions[v]) ++out->slid;
+  }
+  return {};
+}
+
+EnhanceOptions random_enhance_options() {
+  EnhanceOptions options;
+  options.iterations = *rc::gen::inRange(0, 12);
+  options.speed = *rc::gen::element(0.1, 0.3, 0.5, 1.0);
+  options.slide_speed = *rc::gen::element(0.25, 0.1, 0.5, 1.0);
+  options.flip_flatness = *rc::gen::element(0.5, 0.9, 0.99);
+  return options;
+}
+
+RC_GTEST_PROP(OptimizedEnhancement, MatchesReference, ()) {
+  Setup s = generate(rc::gen::resize(verify::property_size(25), verify::any_mesh()), true);
+  RC_ASSERT(compare_decimation(s, false) == "");
+  Enhanced enhanced;
+  RC_ASSERT(compare_enhancement(s, random_enhance_options(), &enhanced) == "");
+  RC_CLASSIFY(enhanced.report.rejected_moves > 0, "some move rejected by the guard");
+  RC_CLASSIFY(enhanced.report.flips > 0, "some edge flipped");
+  RC_CLASSIFY(enhanced.slid > 0, "crease vertices slid");
+}
+
+// Boxes: every edge vertex is a crease vertex (ALGORITHM.md 5.2), every corner a fixed feature.
+RC_GTEST_PROP(OptimizedEnhancement, MatchesReferenceOnSharpBoxes, ()) {
+  Setup s = generate(verify::sharp_box(), true);
+  RC_ASSERT(compare_decimation(s, false) == "");
+  Enhanced enhanced;
+  RC_ASSERT(compare_enhancement(s, random_enhance_options(), &enhanced) == "");
+  RC_CLASSIFY(enhanced.slid > 0, "crease vertices slid");
+}
+
+// CGAL's CAD meshes, where most vertices are crease vertices, through the pipeline's phases with its
+// defaults: the same bits, and crease vertices leave their input positions.
+TEST(OptimizedEnhancement, MatchesReferenceOnCadMeshes) {
+  const auto meshes = verify::real_meshes(MESH567_REAL_MESH_DIR, 3000);
+  std::size_t tried = 0;
+  for (const auto& [name, soup] : meshes) {
+    if (name != "anchor.off" && name != "joint.off" && name != "u.off") continue;
+    SCOPED_TRACE(name);
+    ++tried;
+    optimized::Setup s;  // qualified: inside a TEST, Setup is gtest's trap for a misspelt SetUp
+    s.input = soup;
+    s.mesh = converted(soup);
+    s.target = soup.triangles.size();
+    s.slide = RemeshOptions{}.feature_slide;
+    s.pinned = feature_vertices(soup, 0.15);
+    ASSERT_EQ(compare_decimation(s, false), "");
+    Enhanced enhanced;
+    ASSERT_EQ(compare_enhancement(s, {}, &enhanced), "");
+    EXPECT_GT(enhanced.report.sliding_vertices, enhanced.report.fixed_vertices);
+    EXPECT_GT(enhanced.slid, enhanced.report.sliding_vertices / 4);
+    std::cout << name << ": " << enhanced.slid << " of " << enhanced.report.sliding_vertices
+              << " crease vertices slid, " << enhanced.report.fixed_vertices << " fixed\n";
+  }
+  if (tried == 0) GTEST_SKIP() << "MESH567_REAL_MESH_DIR not set or without anchor, joint, u";
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 // Geometry enhancement: only flips change the connectivity, and they keep the vertex set, the face
-// count, the genus and every valence in 5..7; feature vertices stay where they are, afterwards every
+// count, the genus and every valence in 5..7; fixed feature vertices stay where they are and crease
+// vertices on their two input crease edges (known answers on a box with unequally spaced edge vertices,
+// properties on generated meshes and random boxes), afterwards every
 // vertex lies on the input surface (checked by brute force over all input triangles), the guard keeps
 // every face from collapsing, and no flip pass or iteration adds a face reversed against the input's
 // normals. The pipeline properties run the whole reference pipeline (conversion, pinned decimation,
@@ -14,17 +16,23 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <optional>
 #include <random>
 #include <set>
+#include <string>
+#include <tuple>
 
+#include "core/crease_vertices.hpp"
 #include "core/feature_vertices.hpp"
 #include "core/numeric/closest_point.hpp"
 #include "core/numeric/face_geometry.hpp"
+#include "core/phases/relaxation.hpp"
 #include "core/validate.hpp"
 #include "reference/convert.hpp"
 #include "reference/decimate.hpp"
 #include "reference/enhance.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
+#include "verify/support/sharp_box.hpp"
 #include "verify/support/surface_distance.hpp"
 
 namespace mesh567::reference {
@@ -56,15 +64,64 @@ bool is_567(const TriangleSoup& soup) {
   return std::all_of(d.begin(), d.end(), [](std::size_t v) { return v >= 5 && v <= 7; });
 }
 
+using Creases = std::vector<std::optional<CreaseEnds>>;
+
+//! ALGORITHM.md 5.2's crease vertices found again from the face lists: the two faces of every edge, by
+//! a map instead of crease_vertices' sorted list.
+Creases creases_by_brute_force(const TriangleSoup& input, double rigidity) {
+  std::map<std::pair<VertexIndex, VertexIndex>, std::vector<Vec3>> sides;
+  for (Triangle t : input.triangles) {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    const Vec3 n = numeric::unit_normal(input.positions[t[0]], input.positions[t[1]], input.positions[t[2]]);
+    for (std::size_t k = 0; k < 3; ++k) {
+      sides[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}].push_back(n);
+    }
+  }
+  std::vector<std::set<VertexIndex>> ends(input.positions.size());
+  for (const auto& [edge, normals] : sides) {
+    if (normals.size() == 2 && dot(normals[0], normals[1]) < rigidity) {
+      ends[edge.first].insert(edge.second);
+      ends[edge.second].insert(edge.first);
+    }
+  }
+  Creases creases(input.positions.size());
+  for (std::size_t v = 0; v < ends.size(); ++v) {
+    if (ends[v].size() == 2) creases[v] = CreaseEnds{*ends[v].begin(), *ends[v].rbegin()};
+  }
+  return creases;
+}
+
+//! The distance from p to segment [a, b], in extended precision.
+long double distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const std::array<long double, 3> d{static_cast<long double>(b.x) - a.x, static_cast<long double>(b.y) - a.y,
+                                     static_cast<long double>(b.z) - a.z};
+  const std::array<long double, 3> e{static_cast<long double>(p.x) - a.x, static_cast<long double>(p.y) - a.y,
+                                     static_cast<long double>(p.z) - a.z};
+  const long double length2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  long double t = length2 > 0 ? (e[0] * d[0] + e[1] * d[1] + e[2] * d[2]) / length2 : 0;
+  t = std::clamp(t, 0.0L, 1.0L);
+  long double sum = 0;
+  for (std::size_t i = 0; i < 3; ++i) sum += (e[i] - t * d[i]) * (e[i] - t * d[i]);
+  return std::sqrt(sum);
+}
+
+//! Whether p lies on the slide domain of crease vertex v of `input` (ALGORITHM.md 5.2), within `tolerance`.
+bool on_slide_domain(const Vec3& p, const TriangleSoup& input, VertexIndex v, const CreaseEnds& ends, double tolerance) {
+  const Vec3& c = input.positions[v];
+  return distance_to_segment(p, c, input.positions[ends[0]]) <= tolerance ||
+         distance_to_segment(p, c, input.positions[ends[1]]) <= tolerance;
+}
+
 //! Everything enhancement promises about positions and connectivity (ALGORITHM.md 5.6), for a mesh whose
 //! vertex i < input size was input vertex i: vertices and face count are kept, the face list changes only
-//! when something flipped, a 5-6-7 mesh stays 5-6-7, features are unmoved, and every other vertex lies on
-//! the input surface unless the guard refused all its moves, which leaves it bitwise where it was.
+//! when something flipped, a 5-6-7 mesh stays 5-6-7, fixed features are unmoved, crease vertices are on
+//! their slide domains, and every other vertex lies on the input surface unless the guard refused all its
+//! moves, which leaves it bitwise where it was.
 //! (validate() of `after` is checked by the callers: with the same V and F, a closed manifold keeps its
 //! Euler characteristic.) Returns how many vertices were left off the surface.
 std::size_t check_enhanced(const TriangleSoup& before, const TriangleSoup& after, const TriangleSoup& input,
                            const std::vector<Mesh::VertexHandle>& live, const std::vector<bool>& feature,
-                           const EnhanceResult& result) {
+                           const Creases& crease, const EnhanceResult& result) {
   RC_ASSERT(after.positions.size() == before.positions.size());
   RC_ASSERT(after.triangles.size() == before.triangles.size());
   if (result.flips == 0) RC_ASSERT(after.triangles == before.triangles);
@@ -73,7 +130,14 @@ std::size_t check_enhanced(const TriangleSoup& before, const TriangleSoup& after
   std::size_t off_surface = 0;
   for (std::size_t k = 0; k < after.positions.size(); ++k) {
     const std::size_t original = static_cast<std::size_t>(live[k].idx());
-    if (original < feature.size() && feature[original]) RC_ASSERT(after.positions[k] == input.positions[original]);
+    if (original < feature.size() && feature[original]) {
+      if (crease[original]) {
+        RC_ASSERT(on_slide_domain(after.positions[k], input, static_cast<VertexIndex>(original), *crease[original],
+                                  tolerance));
+      } else {
+        RC_ASSERT(after.positions[k] == input.positions[original]);
+      }
+    }
     if (distance_to_surface(after.positions[k], input) <= tolerance) continue;
     RC_ASSERT(result.rejected_moves >= result.iterations);
     RC_ASSERT(after.positions[k] == before.positions[k]);
@@ -119,14 +183,21 @@ RC_GTEST_PROP(Enhance, JitteredMeshReturnsOntoTheSurface, ()) {
   options.iterations = *rc::gen::inRange(1, 12);
   const EnhanceResult result = enhance(mesh, InputSurface(input, rigidity), options);
   RC_ASSERT(result.iterations == static_cast<std::size_t>(options.iterations));
-  RC_ASSERT(result.fixed_vertices == static_cast<std::size_t>(std::count(feature.begin(), feature.end(), true)));
-  const std::size_t off_surface = check_enhanced(before, to_soup(mesh), input, live_vertices(mesh), feature, result);
+  const Creases crease = creases_by_brute_force(input, rigidity);
+  std::size_t sliding = 0;
+  for (std::size_t v = 0; v < feature.size(); ++v) sliding += feature[v] && crease[v] ? 1U : 0U;
+  RC_ASSERT(result.fixed_vertices + result.sliding_vertices ==
+            static_cast<std::size_t>(std::count(feature.begin(), feature.end(), true)));
+  RC_ASSERT(result.sliding_vertices == sliding);
+  const std::size_t off_surface =
+      check_enhanced(before, to_soup(mesh), input, live_vertices(mesh), feature, crease, result);
   RC_CLASSIFY(off_surface > 0, "guard kept a vertex off the surface");
 }
 
 //! ALGORITHM.md 5.4-5.5 recomputed on the soup, with neither OpenMesh nor the search grid nor the core
 //! helpers: brute-force nearest input vertex, stars, rings and normals rebuilt from the face lists.
-//! `fixed` is per soup vertex and, in this test, soup vertex i < input size is input vertex i.
+//! `fixed` and `crease` (its input crease ends) are per soup vertex and, in this test, soup vertex
+//! i < input size is input vertex i.
 //! `reversed` holds the number of reversed faces (5.4) before the first iteration and after each one.
 struct Recomputed {
   std::vector<Vec3> positions;
@@ -151,8 +222,9 @@ double largest_cosine_by_the_formula(const Vec3& p0, const Vec3& p1, const Vec3&
   return largest;
 }
 
-Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<bool>& fixed, const TriangleSoup& input,
-                                   const std::vector<VertexIndex>& input_index, const EnhanceOptions& options) {
+Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<bool>& fixed, const Creases& crease,
+                                   const TriangleSoup& input, const std::vector<VertexIndex>& input_index,
+                                   const EnhanceOptions& options) {
   const auto canonical = [](Triangle t) {
     std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
     return t;
@@ -324,7 +396,7 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
   };
 
   for (std::size_t v = 0; v < n; ++v) {
-    if (fixed[v]) {
+    if (fixed[v] || crease[v]) {
       c[v] = input_index[v];
       continue;
     }
@@ -361,6 +433,20 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
       Vec3 m{};
       for (const VertexIndex w : ring[v]) m = m + p[w];
       m = m / static_cast<double>(ring[v].size());
+      if (crease[v]) {
+        // 5.5.2 for a crease vertex: the step at slide_speed, then the nearer of its two segment points.
+        const Vec3 t = p[v] + options.slide_speed * (m - p[v]);
+        const auto segment_point = [&](const Vec3& a, const Vec3& b) {
+          const double length2 = dot(b - a, b - a);
+          if (length2 == 0.0) return a;
+          const double along = std::clamp(dot(t - a, b - a) / length2, 0.0, 1.0);
+          return a + along * (b - a);
+        };
+        const Vec3 first = segment_point(in[input_index[v]], in[(*crease[v])[0]]);
+        const Vec3 second = segment_point(in[input_index[v]], in[(*crease[v])[1]]);
+        proposed[v] = {squared_norm(t - second) < squared_norm(t - first) ? second : first, 0, c[v]};
+        continue;
+      }
       const Vec3 d = m - p[v];
       const Vec3& normal_v = normal[c[v]];
       proposed[v] = land(p[v] + options.speed * (d - dot(d, normal_v) * normal_v), c[v]);
@@ -371,6 +457,10 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
       if (safe(v, proposed[v].point, proposed[v].corner, q, true)) {
         q[v] = proposed[v].point;
         c[v] = proposed[v].corner;
+        continue;
+      }
+      if (crease[v]) {  // no second candidate: it stays on its crease
+        ++out.rejected_moves;
         continue;
       }
       const Landing fallback = land(q[v], c[v]);
@@ -414,6 +504,7 @@ void check_single_moves(const std::vector<Vec3>& from, const std::vector<Vec3>& 
 //! same result from enhance_by_the_formulas. Returns the enhancement's result for classification.
 EnhanceResult check_pipeline(const TriangleSoup& input) {
   const std::vector<bool> feature = feature_vertices(input, 0.15);
+  const Creases input_crease = creases_by_brute_force(input, 0.15);
   Mesh mesh = to_openmesh(input);
   convert_to_567(mesh);
   DecimateOptions decimate_options;
@@ -433,19 +524,22 @@ EnhanceResult check_pipeline(const TriangleSoup& input) {
   const TriangleSoup after = to_soup(mesh);
 
   RC_ASSERT(validate(after).valid);
-  RC_ASSERT(check_enhanced(before, after, input, live, feature, result) == 0U);
+  RC_ASSERT(check_enhanced(before, after, input, live, feature, input_crease, result) == 0U);
   // to_soup starts every face at its smallest vertex, so these are the canonical corners of 0.3.
   for (const Triangle& t : after.triangles) {
     if (numeric::is_degenerate(before.positions[t[0]], before.positions[t[1]], before.positions[t[2]])) continue;
     RC_ASSERT(!numeric::is_degenerate(after.positions[t[0]], after.positions[t[1]], after.positions[t[2]]));
   }
   std::vector<bool> fixed(live.size());
+  Creases crease(live.size());
   std::vector<VertexIndex> input_index(live.size());
   for (std::size_t k = 0; k < live.size(); ++k) {
     input_index[k] = static_cast<VertexIndex>(live[k].idx());
-    fixed[k] = input_index[k] < feature.size() && feature[input_index[k]];
+    if (input_index[k] >= feature.size() || !feature[input_index[k]]) continue;
+    crease[k] = input_crease[input_index[k]];
+    fixed[k] = !crease[k];
   }
-  const Recomputed recomputed = enhance_by_the_formulas(before, fixed, input, input_index, {});
+  const Recomputed recomputed = enhance_by_the_formulas(before, fixed, crease, input, input_index, {});
   RC_ASSERT(recomputed.positions == after.positions);
   RC_ASSERT(recomputed.triangles == after.triangles);
   RC_ASSERT(recomputed.rejected_moves == result.rejected_moves);
@@ -468,6 +562,7 @@ EnhanceResult check_pipeline(const TriangleSoup& input) {
   // 5.6: no flip pass and no iteration adds a reversed face.
   RC_ASSERT(std::is_sorted(recomputed.reversed.rbegin(), recomputed.reversed.rend()));
   RC_CLASSIFY(recomputed.reversed.back() < recomputed.reversed.front(), "reversed faces repaired");
+  RC_CLASSIFY(result.sliding_vertices > 0, "crease vertices slide");
   return result;
 }
 
@@ -668,6 +763,173 @@ TEST(Enhance, ZeroIterationsChangeNothing) {
   options.iterations = 0;
   enhance(mesh, InputSurface(input, 0.15), options);
   EXPECT_EQ(to_soup(mesh), before);
+}
+
+// The box [0, 2] x [0, 1] x [0, 1] with one column of vertices at x = 0.5, unequally spaced along the four
+// long edges (0.5 from one corner, 1.5 from the other), seen from +z (the four x = 0.5 vertices are the
+// crease vertices c, one on each long edge, the eight corners have three crease edges each):
+//
+//   y = 1  o----c-----------o
+//          |   /|          /|
+//          |  / |       /   |      each quad split by its diagonal from its first corner
+//          | /  |    /      |
+//   y = 0  o----c-----------o
+//         x=0  0.5          2
+TriangleSoup unequal_box() { return verify::sharp_box({0.0, 0.5, 2.0}, {0.0, 1.0}, {0.0, 1.0}); }
+
+TEST(CreaseVertices, BoxEdgeVertexSlidesBetweenTheCornersOfItsEdge) {
+  const TriangleSoup box = unequal_box();
+  ASSERT_TRUE(validate(box).valid);
+  const Creases crease = crease_vertices(box, 0.15);
+  ASSERT_EQ(crease.size(), 12U);
+  for (VertexIndex v = 0; v < 12; ++v) {
+    const Vec3& p = box.positions[v];
+    if (p.x != 0.5) {
+      EXPECT_FALSE(crease[v]) << "corner " << v;
+      continue;
+    }
+    ASSERT_TRUE(crease[v]) << "edge vertex " << v;
+    // Its ends are the two corners of its edge: same y and z, x = 0 and x = 2, in ascending index.
+    const Vec3& first = box.positions[(*crease[v])[0]];
+    const Vec3& second = box.positions[(*crease[v])[1]];
+    EXPECT_LT((*crease[v])[0], (*crease[v])[1]);
+    EXPECT_EQ(first, (Vec3{0.0, p.y, p.z}));
+    EXPECT_EQ(second, (Vec3{2.0, p.y, p.z}));
+  }
+  EXPECT_EQ(crease, creases_by_brute_force(box, 0.15));
+}
+
+TEST(CreaseVertices, NoneWhereNoVertexHasExactlyTwoCreaseEdges) {
+  // Every corner of the tetrahedron has three crease edges; the octahedron's faces meet at dot 1/3, so at
+  // rigidity 0.15 it has no crease edge, at 0.5 four at every vertex; the ellipsoid has none.
+  for (const auto& [name, soup, rigidity] :
+       std::vector<std::tuple<std::string, TriangleSoup, double>>{{"tetrahedron", verify::tetrahedron(), 0.15},
+                                                                 {"octahedron", verify::octahedron(), 0.15},
+                                                                 {"octahedron", verify::octahedron(), 0.5},
+                                                                 {"ellipsoid", verify::ellipsoid(12), 0.15}}) {
+    const Creases crease = crease_vertices(soup, rigidity);
+    EXPECT_EQ(std::count(crease.begin(), crease.end(), std::nullopt), static_cast<long>(soup.positions.size()))
+        << name << " at " << rigidity;
+  }
+}
+
+RC_GTEST_PROP(CreaseVertices, MatchBruteForceAndAreFeatures, ()) {
+  const TriangleSoup input = *rc::gen::oneOf(verify::any_mesh(), verify::sharp_box());
+  const double rigidity = *rc::gen::element(0.15, 0.5, 0.9);
+  const Creases crease = crease_vertices(input, rigidity);
+  RC_ASSERT(crease == creases_by_brute_force(input, rigidity));
+  const std::vector<bool> feature = feature_vertices(input, rigidity);
+  for (std::size_t v = 0; v < crease.size(); ++v) RC_ASSERT(!crease[v] || feature[v]);
+  RC_CLASSIFY(std::count(crease.begin(), crease.end(), std::nullopt) < static_cast<long>(crease.size()),
+              "has crease vertices");
+}
+
+TEST(SlideProposal, NearestPointOfEitherSegmentToTheStep) {
+  // Box vertex v at (0.5, 0, 0), crease ends (0, 0, 0) and (2, 0, 0), at its input position; its ring is
+  // one extra vertex, so that the centroid is that vertex's position. Values chosen to be exact in binary.
+  const TriangleSoup box = unequal_box();
+  const numeric::SurfaceStars stars(box);
+  VertexIndex v = 0;
+  while (box.positions[v] != Vec3{0.5, 0.0, 0.0}) ++v;
+  const CreaseEnds ends = *crease_vertices(box, 0.15)[v];
+  std::vector<Vec3> start = box.positions;
+  // Centroid (2, 0.5, 0.5): the step at speed 0.5 reaches (1.25, 0.25, 0.25), whose nearest point of the
+  // domain is (1.25, 0, 0) on the segment to (2, 0, 0) (the other segment's nearest point is v).
+  start.push_back({2.0, 0.5, 0.5});
+  std::vector<VertexIndex> ring{static_cast<VertexIndex>(start.size() - 1)};
+  EXPECT_EQ(slide_proposal(ring, start, v, v, ends, stars, 0.5), (Vec3{1.25, 0.0, 0.0}));
+  // A centroid behind the far end clamps to it: the domain ends at the input neighbours.
+  start.back() = {9.0, 0.0, 0.0};
+  EXPECT_EQ(slide_proposal(ring, start, v, v, ends, stars, 1.0), (Vec3{2.0, 0.0, 0.0}));
+  start.back() = {-9.0, 3.0, 0.0};
+  EXPECT_EQ(slide_proposal(ring, start, v, v, ends, stars, 1.0), (Vec3{0.0, 0.0, 0.0}));
+  // Straight across the crease: both segments give the vertex itself (the tie goes to ends[0]'s).
+  start.back() = {0.5, 4.0, -3.0};
+  EXPECT_EQ(slide_proposal(ring, start, v, v, ends, stars, 0.5), (Vec3{0.5, 0.0, 0.0}));
+}
+
+TEST(Enhance, CreaseVertexMovesTowardEqualSpacingAlongItsEdgeAndCornersStay) {
+  const TriangleSoup box = unequal_box();
+  const InputSurface surface(box, 0.15);
+  // A vertex whose ring has as many neighbours at x = 0 as its quads' diagonals give it at x = 2 has its
+  // centroid at x = 0.5 and waits for its neighbours on the other long edges to move first; after ten
+  // iterations all four have moved.
+  std::vector<double> previous_x(12, 0.5);
+  for (int iterations = 1; iterations <= 10; ++iterations) {
+    SCOPED_TRACE(iterations);
+    Mesh mesh = to_openmesh(box);
+    EnhanceOptions options;
+    options.iterations = iterations;
+    const EnhanceResult result = enhance(mesh, surface, options);
+    EXPECT_EQ(result.fixed_vertices, 8U);
+    EXPECT_EQ(result.sliding_vertices, 4U);
+    const TriangleSoup after = to_soup(mesh);
+    EXPECT_TRUE(validate(after).valid);
+    for (std::size_t v = 0; v < 12; ++v) {
+      const Vec3& before = box.positions[v];
+      const Vec3& now = after.positions[v];
+      if (before.x != 0.5) {
+        EXPECT_EQ(now, before) << "corner " << v;
+        continue;
+      }
+      // On its edge bit for bit (the segment's direction has no y or z), moving toward the edge's
+      // midpoint x = 1 in every iteration (x from 0.5 to 0.60..0.99 in ten), never past 1.5.
+      EXPECT_EQ(now.y, before.y) << v;
+      EXPECT_EQ(now.z, before.z) << v;
+      EXPECT_GE(now.x, previous_x[v]) << v;
+      EXPECT_LT(now.x, 1.5) << v;
+      if (iterations == 10) {
+        EXPECT_GT(now.x, 0.6) << v;
+      }
+      previous_x[v] = now.x;
+    }
+  }
+}
+
+RC_GTEST_PROP(Enhance, CreaseVerticesOfABoxStayOnTheirEdges, ()) {
+  // Enhancement alone over the box itself, at any speeds: the corners stay, every edge vertex keeps the
+  // two coordinates of its edge bit for bit and stays between its crease ends, and the faces stay valid.
+  const TriangleSoup box = *verify::sharp_box();
+  const Creases crease = crease_vertices(box, 0.15);
+  EnhanceOptions options;
+  options.iterations = *rc::gen::inRange(1, 12);
+  options.speed = *rc::gen::element(0.1, 0.5, 1.0);
+  options.slide_speed = *rc::gen::element(0.1, 0.25, 0.5, 1.0);
+  Mesh mesh = to_openmesh(box);
+  const EnhanceResult result = enhance(mesh, InputSurface(box, 0.15), options);
+  const TriangleSoup after = to_soup(mesh);
+  RC_ASSERT(validate(after).valid);
+  const std::vector<bool> feature = feature_vertices(box, 0.15);
+  std::size_t moved = 0;
+  for (std::size_t v = 0; v < box.positions.size(); ++v) {
+    if (!feature[v]) continue;
+    if (!crease[v]) {
+      RC_ASSERT(after.positions[v] == box.positions[v]);
+      continue;
+    }
+    const Vec3& a = box.positions[(*crease[v])[0]];
+    const Vec3& b = box.positions[(*crease[v])[1]];
+    const Vec3& p = after.positions[v];
+    const std::array<double, 3> pa{a.x, a.y, a.z}, pb{b.x, b.y, b.z}, pp{p.x, p.y, p.z};
+    // (An end may be reached once the vertex there has slid away itself.)
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (pa[k] == pb[k]) {
+        RC_ASSERT(pp[k] == pa[k]);
+      } else {
+        RC_ASSERT(pp[k] >= std::min(pa[k], pb[k]));
+        RC_ASSERT(pp[k] <= std::max(pa[k], pb[k]));
+      }
+    }
+    moved += p != box.positions[v] ? 1U : 0U;
+  }
+  RC_ASSERT(result.sliding_vertices == static_cast<std::size_t>(
+                                           std::count_if(crease.begin(), crease.end(), [](const auto& c) { return c; })));
+  RC_CLASSIFY(moved > 0, "a crease vertex moved");
+}
+
+RC_GTEST_PROP(Enhance, WholePipelineOnSharpBoxesStaysValid, ()) {
+  const EnhanceResult result = check_pipeline(*verify::sharp_box());
+  RC_CLASSIFY(result.rejected_moves > 0, "guard refused a move");
 }
 
 TEST(Enhance, FineMeshOverCoarseSurfaceIsFast) {
