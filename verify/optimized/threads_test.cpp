@@ -30,6 +30,7 @@
 #include "verify/optimized/differential.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
 #include "verify/support/mesh_invariants.hpp"
+#include "verify/support/sharp_box.hpp"
 
 namespace mesh567::optimized {
 namespace {
@@ -245,7 +246,8 @@ RC_GTEST_PROP(OptimizedThreads, EnhanceSameBitsForAnyThreadCount, ()) {
 }
 
 // Meshes of several genera whose output has more than 256 vertices (enhancement's smallest range per
-// thread), so that 2, 3 and 8 threads really split it, and the icosahedron, which is not split.
+// thread), so that 2, 3 and 8 threads really split it, and the icosahedron, which is not split; the box
+// has crease vertices (ALGORITHM.md 5.2) along all its edges.
 std::vector<std::pair<std::string, TriangleSoup>> fixed_meshes() {
   return {{"ellipsoid 16 (genus 0)", verify::ellipsoid(16)},
           {"torus 40x14 (genus 1)", verify::torus(40, 14)},
@@ -254,7 +256,9 @@ std::vector<std::pair<std::string, TriangleSoup>> fixed_meshes() {
           {"bipyramid 200", verify::bipyramid(200)},
           {"icosahedron", verify::icosahedron()},
           {"ellipsoid and torus", verify::disjoint_union(verify::ellipsoid(12), verify::torus(32, 10), {4, 0, 0})},
-          {"eight.off", read_mesh(std::string(MESH567_SOURCE_DIR) + "/app/sample/eight.off").soup}};
+          {"eight.off", read_mesh(std::string(MESH567_SOURCE_DIR) + "/app/sample/eight.off").soup},
+          {"box with crease vertices", verify::sharp_box({0, 0.3, 1, 1.2, 2, 2.9, 3.5, 4, 5}, {0, 0.5, 0.7, 1.6, 2, 2.4, 3},
+                                                         {0, 0.2, 1, 1.1, 2})}};
 }
 
 TEST(OptimizedThreads, RemeshSameBitsForAnyThreadCountOnFixedMeshesAndMatchesReference) {
