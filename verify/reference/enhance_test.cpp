@@ -777,7 +777,7 @@ TEST(Enhance, ZeroIterationsChangeNothing) {
 //         x=0  0.5          2
 TriangleSoup unequal_box() { return verify::sharp_box({0.0, 0.5, 2.0}, {0.0, 1.0}, {0.0, 1.0}); }
 
-TEST(CreaseVertices, BoxEdgeVertexSlidesBetweenTheCornersOfItsEdge) {
+TEST(CreaseVertices, BoxEdgeVertexHasTheCornersOfItsEdgeAsEnds) {
   const TriangleSoup box = unequal_box();
   ASSERT_TRUE(validate(box).valid);
   const Creases crease = crease_vertices(box, 0.15);
