@@ -157,12 +157,25 @@ int run_measure(const std::string& input_path, const std::string& mesh_path) {
     inverted += area_vector(p) * reference < 0.0;
   }
 
-  std::size_t in_567 = 0, vertex_count = 0;
+  std::size_t in_567 = 0, regular = 0, vertex_count = 0;
   for (const auto v : mesh.vertices()) {
     const auto valence = mesh.degree(v);
     ++vertex_count;
     in_567 += valence >= 5 && valence <= 7;
+    regular += valence == 6;
   }
+  // How evenly sized the triangles are: an isotropic remesher aims at one edge length everywhere, and a
+  // large spread forces graded, badly shaped triangles between dense and sparse regions.
+  double length_sum = 0.0, length_square_sum = 0.0;
+  for (const auto e : mesh.edges()) {
+    const double length = std::sqrt(CGAL::squared_distance(mesh.point(mesh.vertex(e, 0)), mesh.point(mesh.vertex(e, 1))));
+    length_sum += length;
+    length_square_sum += length * length;
+  }
+  const double edge_count = static_cast<double>(mesh.number_of_edges());
+  const double mean_length = length_sum / edge_count;
+  const double length_cv =
+      std::sqrt(std::max(0.0, length_square_sum / edge_count - mean_length * mean_length)) / mean_length;
   const double diag = diagonal(input);
   // CGAL's bounded-error Hausdorff distance: within 1e-4 of the diagonal of the true symmetric distance.
   const double hausdorff =
@@ -175,10 +188,11 @@ int run_measure(const std::string& input_path, const std::string& mesh_path) {
       "\"mean_min_angle_deg\": %.9g, \"min_angle_deg\": %.9g, \"max_angle_deg\": %.9g, "
       "\"share_below_10deg\": %.9g, \"share_below_20deg\": %.9g, \"faces_above_170deg\": %zu, "
       "\"inverted_faces\": %zu, \"hausdorff\": %.9g, \"hausdorff_relative\": %.9g, \"diagonal\": %.9g, "
-      "\"seconds\": %.3f}\n",
+      "\"share_valence_6\": %.9g, \"edge_length_cv\": %.9g, \"seconds\": %.3f}\n",
       face_count, vertex_count, euler, static_cast<double>(in_567) / static_cast<double>(vertex_count),
       min_sum / n, min_angle, max_angle, static_cast<double>(below_10) / n, static_cast<double>(below_20) / n,
-      above_170, inverted, hausdorff, hausdorff / diag, diag, seconds_since(start));
+      above_170, inverted, hausdorff, hausdorff / diag, diag,
+      static_cast<double>(regular) / static_cast<double>(vertex_count), length_cv, seconds_since(start));
   return 0;
 }
 

@@ -263,11 +263,12 @@ def goal_summary(runs):
 def versus_cgal_table(runs, baseline):
     """Before (baseline) / ours / CGAL per mesh, all measured by cgal_peer, and the goals each misses."""
     def trio(r, key, show):
-        before = baseline.get(r.name, {}).get("ours")
-        return " / ".join([show(before[key]) if before else "—", show(r.ours[key]), show(r.cgal[key])])
+        before = baseline.get(r.name, {}).get("ours", {})
+        return " / ".join([show(before[key]) if key in before else "—", show(r.ours[key]), show(r.cgal[key])])
 
     header = ["mesh", "faces in", "faces ours / CGAL", "mean min angle °", "% min angle < 10°",
-              "faces > 170°", "inverted", "Hausdorff / diag", "% vertices 5–7", "seconds", "goals missed"]
+              "faces > 170°", "inverted", "Hausdorff / diag", "% vertices 5–7", "% valence 6",
+              "edge length CV", "seconds", "goals missed"]
     lines = ["| " + " | ".join(header) + " |", "|---" * len(header) + "|"]
     for r in runs:
         entry = baseline.get(r.name)
@@ -279,6 +280,8 @@ def versus_cgal_table(runs, baseline):
                  trio(r, "faces_above_170deg", str), trio(r, "inverted_faces", str),
                  trio(r, "hausdorff_relative", lambda v: f"{v:.3g}"),
                  trio(r, "share_567", lambda v: f"{100 * v:.1f}"),
+                 trio(r, "share_valence_6", lambda v: f"{100 * v:.1f}"),
+                 trio(r, "edge_length_cv", lambda v: f"{v:.2f}"),
                  f"{before_seconds} / {r.stats['seconds']:.1f} / {r.cgal_run['seconds']:.1f}",
                  ", ".join(missed) or "none"]
         lines.append("| " + " | ".join(cells) + " |")
@@ -318,7 +321,9 @@ def block(runs, seconds, baseline, cgal_note):
                   "number is measured by `cgal_peer measure` (bench/cgal_peer.cpp), the same program for all "
                   "three: angles per face; inverted = the face's normal has a negative dot product with that "
                   "of the input face nearest its centroid; CGAL's bounded-error symmetric Hausdorff distance "
-                  "(error ≤ 1e-4 of the diagonal) over the input's bounding-box diagonal. Seconds: our whole "
+                  "(error ≤ 1e-4 of the diagonal) over the input's bounding-box diagonal; edge length CV = standard "
+                  "deviation of the edge lengths over their mean (an isotropic remesher keeps it small; ours "
+                  "is the density decimation leaves). Seconds: our whole "
                   "`remesh` (read and write included) / CGAL's kept remeshing run (sharp-edge detection "
                   "included).", ""]
         lines += versus_cgal_table(runs, baseline)
