@@ -843,9 +843,16 @@ TEST(SlideProposal, NearestPointOfEitherSegmentToTheStep) {
   EXPECT_EQ(slide_proposal(ring, start, v, v, ends, stars, 1.0), (Vec3{2.0, 0.0, 0.0}));
   start.back() = {-9.0, 3.0, 0.0};
   EXPECT_EQ(slide_proposal(ring, start, v, v, ends, stars, 1.0), (Vec3{0.0, 0.0, 0.0}));
-  // Straight across the crease: both segments give the vertex itself (the tie goes to ends[0]'s).
+  // Straight across the crease: both segments give the vertex itself.
   start.back() = {0.5, 4.0, -3.0};
   EXPECT_EQ(slide_proposal(ring, start, v, v, ends, stars, 0.5), (Vec3{0.5, 0.0, 0.0}));
+  // A tie between two different points goes to the segment to the smaller end: with the box corners
+  // (0, 0, 1) and (0, 1, 0) as ends (vertices 1 and 2, mirror images of each other about v's plane
+  // y = z), the step to (0, 1, 1) is at squared distance 1 from both.
+  ASSERT_EQ(box.positions[1], (Vec3{0.0, 0.0, 1.0}));
+  ASSERT_EQ(box.positions[2], (Vec3{0.0, 1.0, 0.0}));
+  start.back() = {0.0, 1.0, 1.0};
+  EXPECT_EQ(slide_proposal(ring, start, v, v, CreaseEnds{1, 2}, stars, 1.0), (Vec3{0.0, 0.0, 1.0}));
 }
 
 TEST(Enhance, CreaseVertexMovesTowardEqualSpacingAlongItsEdgeAndCornersStay) {
