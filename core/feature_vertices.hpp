@@ -1,6 +1,7 @@
 #pragma once
-//! Feature vertices of an input surface: the vertices geometry enhancement holds fixed and decimation pins
-//! (ALGORITHM.md §5.2). Shared by both implementations and the `features` command.
+//! Feature vertices of an input surface: the vertices decimation pins and geometry enhancement holds fixed
+//! or, on a single crease, lets slide along it (ALGORITHM.md §5.2). Shared by both implementations and
+//! the `features` command.
 
 #include <vector>
 

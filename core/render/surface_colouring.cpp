@@ -6,6 +6,7 @@
 #include <numbers>
 #include <vector>
 
+#include "core/crease_vertices.hpp"
 #include "core/feature_vertices.hpp"
 #include "core/vertex_valences.hpp"
 
@@ -13,7 +14,8 @@ namespace mesh567::render {
 namespace {
 
 constexpr Rgb kPlain{205, 205, 205};
-constexpr Rgb kFeature{220, 40, 30};
+constexpr Rgb kFixedFeature{220, 40, 30};
+constexpr Rgb kSlidingFeature{245, 150, 30};
 
 Rgb mix(Rgb a, Rgb b, double t) {
   const auto channel = [t](std::uint8_t p, std::uint8_t q) {
@@ -40,9 +42,12 @@ SurfaceColours valence_colours(const TriangleSoup& soup) {
 
 SurfaceColours feature_colours(const TriangleSoup& soup, double rigidity) {
   const std::vector<bool> features = feature_vertices(soup, rigidity);
+  const std::vector<std::optional<CreaseEnds>> creases = crease_vertices(soup, rigidity);
   SurfaceColours colours;
   colours.per_vertex.reserve(features.size());
-  for (const bool feature : features) colours.per_vertex.push_back(feature ? kFeature : kPlain);
+  for (std::size_t v = 0; v < features.size(); ++v) {
+    colours.per_vertex.push_back(!features[v] ? kPlain : creases[v] ? kSlidingFeature : kFixedFeature);
+  }
   return colours;
 }
 

@@ -33,7 +33,8 @@ constexpr std::size_t valence_class(int valence) {
 //! Precondition: indices in range. O(F log F).
 SurfaceColours valence_colours(const TriangleSoup& soup);
 
-//! Feature vertices (core/feature_vertices.hpp at this rigidity) in red, the others light grey.
+//! Feature vertices (core/feature_vertices.hpp at this rigidity) that enhancement holds fixed in red,
+//! those that slide along their crease (core/crease_vertices.hpp) in orange, the others light grey.
 SurfaceColours feature_colours(const TriangleSoup& soup, double rigidity);
 
 //! Each face by its smallest angle: red at 0°, yellow at 30°, green at 60° (equilateral), linearly between.

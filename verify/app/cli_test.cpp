@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <array>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -11,7 +13,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/read_mesh.hpp"
+#include "core/io/write_mesh.hpp"
 #include "verify/support/cli_fixture.hpp"
+#include "verify/support/sharp_box.hpp"
 
 namespace {
 
@@ -192,6 +197,26 @@ TEST_F(CliTest, FeaturesColoursExactlyTheCountedVertices) {
   ASSERT_EQ(strict.exit_code, 0) << strict.err;
   EXPECT_LE(std::stoul(strict.out), count);
   EXPECT_TRUE(fs::exists(output));
+}
+
+TEST_F(CliTest, FeaturesColoursFixedAndSlidingVerticesApartAndCountsEach) {
+  // A box whose sides are 3 × 2 × 2 grids: 8 corners (three crease edges: held fixed), 2 + 1 + 1 vertices
+  // inside each group of four parallel box edges (two crease edges: they slide), the rest plain.
+  const fs::path box = dir_ / "box.ply";
+  mesh567::write_mesh(box, mesh567::verify::sharp_box({0.0, 0.5, 1.2, 2.0}, {0.0, 0.4, 1.0}, {0.0, 0.7, 1.0}));
+  const fs::path output = dir_ / "features.ply";
+  const CommandResult r = run("features " + box.string() + " -o " + output.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::size_t sliding = 4 * (2 + 1 + 1);
+  EXPECT_EQ(r.out, std::to_string(8 + sliding) + " of " + std::to_string(mesh567::read_mesh(box).soup.positions.size()) +
+                       " vertices are features at rigidity 0.15\n" + std::to_string(sliding) +
+                       " of them slide along a crease (orange), 8 are held fixed (red)\n");
+  const mesh567::TriangleSoup coloured = mesh567::read_mesh(output).soup;
+  std::map<std::array<int, 3>, std::size_t> by_colour;
+  for (const mesh567::Rgb& c : coloured.colors) ++by_colour[{c.r, c.g, c.b}];
+  EXPECT_EQ((by_colour[{220, 40, 30}]), 8u);
+  EXPECT_EQ((by_colour[{245, 150, 30}]), sliding);
+  EXPECT_EQ((by_colour[{200, 200, 200}]), coloured.positions.size() - 8 - sliding);
 }
 
 TEST_F(CliTest, BothImplementationsWriteTheSameBytes) {
