@@ -13,6 +13,7 @@
 
 #include "core/canonical_triangle.hpp"
 #include "core/crease_vertices.hpp"
+#include "core/metrics/inverted_face.hpp"
 #include "core/numeric/face_geometry.hpp"
 #include "core/numeric/star_landing.hpp"
 #include "core/numeric/surface_normals.hpp"
@@ -50,13 +51,19 @@ double worst_cosine(std::span<const Triangle> faces, Index v, const Vec3& x, con
 }
 
 // The guard (§5.5.2): every face of `faces` (around v), with v at x and correspondence k and its other
-// corners at `current` and `correspondence`, is not degenerate and stays upright if it was.
+// corners at `current` and `correspondence`, is not degenerate, is not inverted against the input unless
+// it was, and stays upright if it was.
 bool is_safe(std::span<const Triangle> faces, Index v, const Vec3& x, VertexIndex k, const std::vector<Vec3>& current,
-             const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals) {
+             const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
+             const metrics::TriangleBvh& input_triangles) {
   return std::all_of(faces.begin(), faces.end(), [&](const Triangle& t) {
     std::array<Vec3, 3> after{};
     for (std::size_t i = 0; i < 3; ++i) after[i] = t[i] == v ? x : current[t[i]];
     if (numeric::is_degenerate(after[0], after[1], after[2])) return false;
+    if (metrics::is_inverted(input_triangles, after[0], after[1], after[2]) &&
+        !metrics::is_inverted(input_triangles, current[t[0]], current[t[1]], current[t[2]])) {
+      return false;
+    }
     const Vec3 direction_before =
         (normals[correspondence[t[0]]] + normals[correspondence[t[1]]]) + normals[correspondence[t[2]]];
     if (!numeric::faces_along(current[t[0]], current[t[1]], current[t[2]], direction_before)) return true;
@@ -73,9 +80,9 @@ bool is_safe(std::span<const Triangle> faces, Index v, const Vec3& x, VertexInde
 class FlipPass {
  public:
   FlipPass(HalfEdgeMesh& mesh, const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
-           double flatness)
-      : mesh_(mesh), correspondence_(correspondence), normals_(normals), flatness_(flatness),
-        valence_(mesh.valences()) {}
+           const metrics::TriangleBvh& input_triangles, double flatness)
+      : mesh_(mesh), correspondence_(correspondence), normals_(normals), input_triangles_(input_triangles),
+        flatness_(flatness), valence_(mesh.valences()) {}
 
   //! The flipped edges as (x, y) before their flips, in the order made.
   const std::vector<std::pair<Index, Index>>& flipped() const { return flipped_; }
@@ -147,10 +154,12 @@ class FlipPass {
   }
   static Vec3 normal(const Face& f) { return numeric::unit_normal(f.p[0], f.p[1], f.p[2]); }
   static double shape(const Face& f) { return numeric::largest_cosine(f.p[0], f.p[1], f.p[2]); }
-  bool upright(const Face& f) const {
+  // Rule 5: upright and not inverted against the input face nearest to it.
+  bool acceptable(const Face& f) const {
     const Vec3 direction = (normals_[correspondence_[f.t[0]]] + normals_[correspondence_[f.t[1]]]) +
                            normals_[correspondence_[f.t[2]]];
-    return numeric::faces_along(f.p[0], f.p[1], f.p[2], direction);
+    return numeric::faces_along(f.p[0], f.p[1], f.p[2], direction) &&
+           !metrics::is_inverted(input_triangles_, f.p[0], f.p[1], f.p[2]);
   }
 
   // Rules 1-6 of §5.5.1 for the edge of h = x -> y.
@@ -174,12 +183,13 @@ class FlipPass {
     for (const Vec3& m : {m1, m2}) {
       if (!(dot(m, n1) >= flatness_) || !(dot(m, n2) >= flatness_)) return false;
     }
-    return upright(g1) && upright(g2);
+    return acceptable(g1) && acceptable(g2);
   }
 
   HalfEdgeMesh& mesh_;
   const std::vector<VertexIndex>& correspondence_;
   const std::vector<Vec3>& normals_;
+  const metrics::TriangleBvh& input_triangles_;
   double flatness_;
   bool regularise_ = true;
   std::vector<Index> valence_;
@@ -255,7 +265,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
   std::vector<VertexIndex> proposed_correspondence(movable.size(), 0);
   std::vector<Triangle> faces;
   const std::size_t live_faces = dense.live_faces();
-  FlipPass flip_pass(dense, correspondence, normals, options.flip_flatness);
+  FlipPass flip_pass(dense, correspondence, normals, input_surface.triangles(), options.flip_flatness);
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     result.flips += flip_pass.run(true);
     parallel_for(movable.size(), options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
@@ -286,7 +296,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
       const Index v = movable[i];
       faces_around(dense, v, faces);
       const auto safe = [&](const Vec3& x, VertexIndex k) {
-        return is_safe(faces, v, x, k, accepted, correspondence, normals);
+        return is_safe(faces, v, x, k, accepted, correspondence, normals, input_surface.triangles());
       };
       const auto keeps_angles = [&](const Vec3& x) {
         return worst_cosine(faces, v, x, accepted) <= worst_cosine(faces, v, accepted[v], accepted);

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/metrics/canonical_corners.hpp"
+#include "core/metrics/inverted_face.hpp"
 #include "core/metrics/soup_preconditions.hpp"
 #include "core/numeric/face_geometry.hpp"
 
@@ -77,9 +78,7 @@ TriangleQuality triangle_quality(const TriangleSoup& mesh, const TriangleBvh& re
   std::uint64_t inverted = 0;
   for (const Triangle& t : mesh.triangles) {
     const std::array<Vec3, 3> c = canonical_corners(mesh, t);
-    const NearestTriangle nearest = reference.nearest((c[0] + c[1] + c[2]) / 3.0);
-    const std::array<Vec3, 3> r = reference.corners(nearest.triangle);
-    if (dot(numeric::area_vector(c[0], c[1], c[2]), numeric::area_vector(r[0], r[1], r[2])) < 0.0) ++inverted;
+    if (is_inverted(reference, c[0], c[1], c[2])) ++inverted;
   }
   result.inverted_faces = inverted;
   return result;

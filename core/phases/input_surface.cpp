@@ -27,6 +27,6 @@ InputSurface::InputSurface(const TriangleSoup& soup, double rigidity)
 
 InputSurface::InputSurface(const TriangleSoup& soup, const ValidationReport& validation, double rigidity)
     : stars_(validated(soup, validation, rigidity)), features_(feature_vertices(soup, rigidity)),
-      creases_(crease_vertices(soup, rigidity)), rigidity_(rigidity) {}
+      creases_(crease_vertices(soup, rigidity)), rigidity_(rigidity), triangles_(soup) {}
 
 }  // namespace mesh567

@@ -1,12 +1,14 @@
 #pragma once
 //! The input surface as decimation and enhancement use it (ALGORITHM.md §4.2, §5.2–5.3), analysed once
 //! per run and handed to both phases: its validation, its surface stars (with the nearest-vertex grid),
-//! its feature vertices and which of them are crease vertices.
+//! its feature vertices and which of them are crease vertices, and the hierarchy over its triangles that
+//! finds the input face nearest to a point (enhancement's inverted-face guard, §5.4).
 
 #include <optional>
 #include <vector>
 
 #include "core/crease_vertices.hpp"
+#include "core/metrics/triangle_bvh.hpp"
 #include "core/numeric/surface_stars.hpp"
 #include "core/triangle_soup.hpp"
 #include "core/validate.hpp"
@@ -31,12 +33,17 @@ class InputSurface {
   //! its slide domain when it is a crease vertex.
   const std::vector<std::optional<CreaseEnds>>& creases() const { return creases_; }
   double rigidity() const { return rigidity_; }
+  //! The input's triangles, in the soup's order, for exact nearest-triangle queries: the same hierarchy
+  //! the quality metric builds over the input (core/metrics/triangle_quality.hpp), so a face that
+  //! metrics::is_inverted finds inverted against it is the face the metric counts.
+  const metrics::TriangleBvh& triangles() const { return triangles_; }
 
  private:
   numeric::SurfaceStars stars_;
   std::vector<bool> features_;
   std::vector<std::optional<CreaseEnds>> creases_;
   double rigidity_;
+  metrics::TriangleBvh triangles_;
 };
 
 }  // namespace mesh567
