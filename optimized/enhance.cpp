@@ -13,12 +13,12 @@
 
 #include "core/canonical_triangle.hpp"
 #include "core/crease_vertices.hpp"
-#include "core/metrics/inverted_face.hpp"
 #include "core/numeric/face_geometry.hpp"
 #include "core/numeric/star_landing.hpp"
 #include "core/numeric/surface_normals.hpp"
 #include "core/numeric/surface_stars.hpp"
 #include "core/phases/acceptance.hpp"
+#include "core/phases/inversion_check.hpp"
 #include "core/phases/relaxation.hpp"
 #include "core/phases/valence_deviation.hpp"
 #include "optimized/parallel_for.hpp"
@@ -55,13 +55,16 @@ double worst_cosine(std::span<const Triangle> faces, Index v, const Vec3& x, con
 // it was, and stays upright if it was.
 bool is_safe(std::span<const Triangle> faces, Index v, const Vec3& x, VertexIndex k, const std::vector<Vec3>& current,
              const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
-             const metrics::TriangleBvh& input_triangles) {
+             InversionCheck& inversion) {
   return std::all_of(faces.begin(), faces.end(), [&](const Triangle& t) {
     std::array<Vec3, 3> after{};
     for (std::size_t i = 0; i < 3; ++i) after[i] = t[i] == v ? x : current[t[i]];
     if (numeric::is_degenerate(after[0], after[1], after[2])) return false;
-    if (metrics::is_inverted(input_triangles, after[0], after[1], after[2]) &&
-        !metrics::is_inverted(input_triangles, current[t[0]], current[t[1]], current[t[2]])) {
+    std::array<VertexIndex, 3> hints{};
+    for (std::size_t i = 0; i < 3; ++i) hints[i] = t[i] == v ? k : correspondence[t[i]];
+    if (inversion.inverted(after[0], after[1], after[2], hints) &&
+        !inversion.inverted(current[t[0]], current[t[1]], current[t[2]],
+                            {correspondence[t[0]], correspondence[t[1]], correspondence[t[2]]})) {
       return false;
     }
     const Vec3 direction_before =
@@ -80,8 +83,8 @@ bool is_safe(std::span<const Triangle> faces, Index v, const Vec3& x, VertexInde
 class FlipPass {
  public:
   FlipPass(HalfEdgeMesh& mesh, const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
-           const metrics::TriangleBvh& input_triangles, double flatness)
-      : mesh_(mesh), correspondence_(correspondence), normals_(normals), input_triangles_(input_triangles),
+           InversionCheck& inversion, double flatness)
+      : mesh_(mesh), correspondence_(correspondence), normals_(normals), inversion_(inversion),
         flatness_(flatness), valence_(mesh.valences()) {}
 
   //! The flipped edges as (x, y) before their flips, in the order made.
@@ -155,15 +158,16 @@ class FlipPass {
   static Vec3 normal(const Face& f) { return numeric::unit_normal(f.p[0], f.p[1], f.p[2]); }
   static double shape(const Face& f) { return numeric::largest_cosine(f.p[0], f.p[1], f.p[2]); }
   // Rule 5: upright and not inverted against the input face nearest to it.
-  bool acceptable(const Face& f) const {
+  bool acceptable(const Face& f) {
     const Vec3 direction = (normals_[correspondence_[f.t[0]]] + normals_[correspondence_[f.t[1]]]) +
                            normals_[correspondence_[f.t[2]]];
     return numeric::faces_along(f.p[0], f.p[1], f.p[2], direction) &&
-           !metrics::is_inverted(input_triangles_, f.p[0], f.p[1], f.p[2]);
+           !inversion_.inverted(f.p[0], f.p[1], f.p[2],
+                                {correspondence_[f.t[0]], correspondence_[f.t[1]], correspondence_[f.t[2]]});
   }
 
   // Rules 1-6 of §5.5.1 for the edge of h = x -> y.
-  bool improves(Index h) const {
+  bool improves(Index h) {
     const Index x = mesh_.tail(h), y = mesh_.tip(h), o1 = mesh_.opposite(h);
     const Index o2 = mesh_.opposite(HalfEdgeMesh::twin(h));
     if (valence_[x] < 6 || valence_[y] < 6 || valence_[o1] > 6 || valence_[o2] > 6) return false;
@@ -189,7 +193,7 @@ class FlipPass {
   HalfEdgeMesh& mesh_;
   const std::vector<VertexIndex>& correspondence_;
   const std::vector<Vec3>& normals_;
-  const metrics::TriangleBvh& input_triangles_;
+  InversionCheck& inversion_;
   double flatness_;
   bool regularise_ = true;
   std::vector<Index> valence_;
@@ -265,7 +269,8 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
   std::vector<VertexIndex> proposed_correspondence(movable.size(), 0);
   std::vector<Triangle> faces;
   const std::size_t live_faces = dense.live_faces();
-  FlipPass flip_pass(dense, correspondence, normals, input_surface.triangles(), options.flip_flatness);
+  InversionCheck inversion(input_surface);
+  FlipPass flip_pass(dense, correspondence, normals, inversion, options.flip_flatness);
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     result.flips += flip_pass.run(true);
     parallel_for(movable.size(), options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
@@ -296,7 +301,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
       const Index v = movable[i];
       faces_around(dense, v, faces);
       const auto safe = [&](const Vec3& x, VertexIndex k) {
-        return is_safe(faces, v, x, k, accepted, correspondence, normals, input_surface.triangles());
+        return is_safe(faces, v, x, k, accepted, correspondence, normals, inversion);
       };
       const auto keeps_angles = [&](const Vec3& x) {
         return worst_cosine(faces, v, x, accepted) <= worst_cosine(faces, v, accepted[v], accepted);

@@ -11,12 +11,12 @@
 
 #include "core/canonical_triangle.hpp"
 #include "core/crease_vertices.hpp"
-#include "core/metrics/inverted_face.hpp"
 #include "core/numeric/face_geometry.hpp"
 #include "core/numeric/star_landing.hpp"
 #include "core/numeric/surface_normals.hpp"
 #include "core/numeric/surface_stars.hpp"
 #include "core/phases/acceptance.hpp"
+#include "core/phases/inversion_check.hpp"
 #include "core/phases/relaxation.hpp"
 #include "core/phases/valence_deviation.hpp"
 
@@ -51,15 +51,18 @@ double worst_cosine(const Mesh& mesh, VH v, const Vec3& x, const std::vector<Vec
 //! it was, and stays upright if it was.
 bool is_safe(const Mesh& mesh, VH v, const Vec3& x, VertexIndex k, const std::vector<Vec3>& current,
              const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
-             const metrics::TriangleBvh& input_triangles) {
+             InversionCheck& inversion) {
   const VertexIndex moved = static_cast<VertexIndex>(v.idx());
   for (const Mesh::FaceHandle f : mesh.vf_range(v)) {
     const Triangle t = corners(mesh, f);
     std::array<Vec3, 3> after{};
     for (std::size_t i = 0; i < 3; ++i) after[i] = t[i] == moved ? x : current[t[i]];
     if (numeric::is_degenerate(after[0], after[1], after[2])) return false;
-    if (metrics::is_inverted(input_triangles, after[0], after[1], after[2]) &&
-        !metrics::is_inverted(input_triangles, current[t[0]], current[t[1]], current[t[2]])) {
+    std::array<VertexIndex, 3> hints{};
+    for (std::size_t i = 0; i < 3; ++i) hints[i] = t[i] == moved ? k : correspondence[t[i]];
+    if (inversion.inverted(after[0], after[1], after[2], hints) &&
+        !inversion.inverted(current[t[0]], current[t[1]], current[t[2]],
+                            {correspondence[t[0]], correspondence[t[1]], correspondence[t[2]]})) {
       return false;
     }
     const Vec3 direction_before =
@@ -76,14 +79,15 @@ bool is_safe(const Mesh& mesh, VH v, const Vec3& x, VertexIndex k, const std::ve
 //! Whether face t, canonical corners at their current positions, faces along the sum of its corners'
 //! input normals (upright, ALGORITHM.md 5.4) and is not inverted against the input face nearest to it.
 bool acceptable(const Mesh& mesh, Triangle t, const std::vector<VertexIndex>& correspondence,
-                const std::vector<Vec3>& normals, const metrics::TriangleBvh& input_triangles) {
+                const std::vector<Vec3>& normals, InversionCheck& inversion) {
   t = canonical(t);
   const Vec3 direction =
       (normals[correspondence[t[0]]] + normals[correspondence[t[1]]]) + normals[correspondence[t[2]]];
   const Vec3 p0 = to_vec3(mesh.point(VH(static_cast<int>(t[0]))));
   const Vec3 p1 = to_vec3(mesh.point(VH(static_cast<int>(t[1]))));
   const Vec3 p2 = to_vec3(mesh.point(VH(static_cast<int>(t[2]))));
-  return numeric::faces_along(p0, p1, p2, direction) && !metrics::is_inverted(input_triangles, p0, p1, p2);
+  return numeric::faces_along(p0, p1, p2, direction) &&
+         !inversion.inverted(p0, p1, p2, {correspondence[t[0]], correspondence[t[1]], correspondence[t[2]]});
 }
 
 struct FaceShape {
@@ -104,7 +108,7 @@ FaceShape shape(const Mesh& mesh, const Triangle& face) {
 //! branch only when `regularise` (every pass but the last).
 bool flip_improves(const Mesh& mesh, VertexIndex x, VertexIndex y, VertexIndex o1, VertexIndex o2,
                    const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
-                   const metrics::TriangleBvh& input_triangles, double flatness, bool regularise) {
+                   InversionCheck& inversion, double flatness, bool regularise) {
   const auto valence = [&](VertexIndex v) { return mesh.valence(VH(static_cast<int>(v))); };
   if (valence(x) < 6 || valence(y) < 6 || valence(o1) > 6 || valence(o2) > 6) return false;
   if (mesh.find_halfedge(VH(static_cast<int>(o1)), VH(static_cast<int>(o2))).is_valid()) return false;
@@ -122,14 +126,14 @@ bool flip_improves(const Mesh& mesh, VertexIndex x, VertexIndex y, VertexIndex o
     return false;
   }
   // Rule 5 last: it is the costly one (two nearest-triangle searches).
-  return acceptable(mesh, {o2, y, o1}, correspondence, normals, input_triangles) &&
-         acceptable(mesh, {o1, x, o2}, correspondence, normals, input_triangles);
+  return acceptable(mesh, {o2, y, o1}, correspondence, normals, inversion) &&
+         acceptable(mesh, {o1, x, o2}, correspondence, normals, inversion);
 }
 
 //! One flip pass (ALGORITHM.md 5.5.1): the vertex pairs that are edges at its start, ascending by
 //! (min, max); returns the number of flips. `regularise` is false for the last pass (5.5).
 std::size_t flip_pass(Mesh& mesh, const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
-                      const metrics::TriangleBvh& input_triangles, double flatness, bool regularise) {
+                      InversionCheck& inversion, double flatness, bool regularise) {
   std::vector<std::pair<VertexIndex, VertexIndex>> pairs;
   for (const Mesh::EdgeHandle e : mesh.edges()) {
     const auto a = static_cast<VertexIndex>(mesh.from_vertex_handle(mesh.halfedge_handle(e, 0)).idx());
@@ -145,7 +149,7 @@ std::size_t flip_pass(Mesh& mesh, const std::vector<VertexIndex>& correspondence
     const auto o1 = static_cast<VertexIndex>(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)).idx());
     const Mesh::HalfedgeHandle t = mesh.opposite_halfedge_handle(h);
     const auto o2 = static_cast<VertexIndex>(mesh.to_vertex_handle(mesh.next_halfedge_handle(t)).idx());
-    if (!flip_improves(mesh, a, b, o1, o2, correspondence, normals, input_triangles, flatness, regularise)) continue;
+    if (!flip_improves(mesh, a, b, o1, o2, correspondence, normals, inversion, flatness, regularise)) continue;
     mesh.flip(mesh.edge_handle(h));
     ++flips;
   }
@@ -185,7 +189,7 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
 
   const numeric::SurfaceStars& stars = input_surface.stars();
   const std::vector<Vec3> normals = numeric::vertex_normals(stars);
-  const metrics::TriangleBvh& input_triangles = input_surface.triangles();
+  InversionCheck inversion(input_surface);
   std::vector<VertexIndex> correspondence(slots, 0);
   for (const VH v : mesh.vertices()) {
     const std::size_t i = static_cast<std::size_t>(v.idx());
@@ -203,7 +207,7 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
   std::size_t live_faces = 0;
   for ([[maybe_unused]] const Mesh::FaceHandle f : mesh.faces()) ++live_faces;
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
-    result.flips += flip_pass(mesh, correspondence, normals, input_triangles, options.flip_flatness, true);
+    result.flips += flip_pass(mesh, correspondence, normals, inversion, options.flip_flatness, true);
     for (const VH v : mesh.vertices()) start[static_cast<std::size_t>(v.idx())] = to_vec3(mesh.point(v));
     for (const VH v : mesh.vertices()) {
       const std::size_t i = static_cast<std::size_t>(v.idx());
@@ -227,7 +231,7 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
       const std::size_t i = static_cast<std::size_t>(v.idx());
       if (fixed[i]) continue;
       const auto safe = [&](const Vec3& x, VertexIndex k) {
-        return is_safe(mesh, v, x, k, accepted, correspondence, normals, input_triangles);
+        return is_safe(mesh, v, x, k, accepted, correspondence, normals, inversion);
       };
       const auto keeps_angles = [&](const Vec3& x) {
         return worst_cosine(mesh, v, x, accepted) <= worst_cosine(mesh, v, accepted[i], accepted);
@@ -247,7 +251,7 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
     }
   }
   if (options.iterations > 0) {
-    result.flips += flip_pass(mesh, correspondence, normals, input_triangles, options.flip_flatness, false);
+    result.flips += flip_pass(mesh, correspondence, normals, inversion, options.flip_flatness, false);
   }
   return result;
 }

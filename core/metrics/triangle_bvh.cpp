@@ -67,6 +67,7 @@ TriangleBvh::TriangleBvh(const TriangleSoup& soup) {
 
   slot_corners_.resize(count);
   slot_triangle_.resize(count);
+  slot_sorted_.resize(count);
   slot_of_triangle_.resize(count);
   double scale = 0.0;
   for (std::uint32_t slot = 0; slot < count; ++slot) {
@@ -74,6 +75,7 @@ TriangleBvh::TriangleBvh(const TriangleSoup& soup) {
     slot_triangle_[slot] = f;
     slot_of_triangle_[f] = slot;
     slot_corners_[slot] = canonical_corners(soup, soup.triangles[f]);
+    slot_sorted_[slot] = sorted(soup.triangles[f]);
     for (const Vec3& p : slot_corners_[slot]) {
       scale = std::max({scale, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
     }
@@ -154,6 +156,7 @@ NearestTriangle TriangleBvh::nearest(const Vec3& p) const {
   NearestTriangle best;
   best.squared_distance = std::numeric_limits<double>::infinity();
   best.triangle = std::numeric_limits<std::uint32_t>::max();
+  std::uint32_t best_slot = 0;
 
   struct Pending {
     std::uint32_t node;
@@ -172,10 +175,14 @@ NearestTriangle TriangleBvh::nearest(const Vec3& p) const {
         const Vec3 q = numeric::closest_point_on_triangle(p, c[0], c[1], c[2]);
         const double d2 = squared_norm(p - q);
         const std::uint32_t triangle = slot_triangle_[slot];
-        if (d2 < best.squared_distance || (d2 == best.squared_distance && triangle < best.triangle)) {
+        if (d2 < best.squared_distance ||
+            (d2 == best.squared_distance &&
+             (slot_sorted_[slot] < slot_sorted_[best_slot] ||
+              (slot_sorted_[slot] == slot_sorted_[best_slot] && triangle < best.triangle)))) {
           best.squared_distance = d2;
           best.point = q;
           best.triangle = triangle;
+          best_slot = slot;
         }
       }
       continue;
@@ -188,6 +195,39 @@ NearestTriangle TriangleBvh::nearest(const Vec3& p) const {
     if (closer.distance2 <= best.squared_distance) stack[size++] = closer;
   }
   best.distance = std::sqrt(best.squared_distance);
+  return best;
+}
+
+double TriangleBvh::squared_distance_avoiding(const Vec3& p, std::span<const VertexIndex> vertices) const {
+  const auto box_distance2 = [&p](const Node& node) {
+    const double sum = squared_gap(p.x, node.lo[0], node.hi[0]) + squared_gap(p.y, node.lo[1], node.hi[1]) +
+                       squared_gap(p.z, node.lo[2], node.hi[2]);
+    return sum * kBoxShrink;
+  };
+  const auto avoided = [&](const Triangle& t) {
+    return std::any_of(t.begin(), t.end(),
+                       [&](VertexIndex w) { return std::binary_search(vertices.begin(), vertices.end(), w); });
+  };
+  double best = std::numeric_limits<double>::infinity();
+  std::array<std::uint32_t, kStackSize> stack;
+  std::size_t size = 0;
+  stack[size++] = 0;
+  while (size > 0) {
+    const Node& node = nodes_[stack[--size]];
+    if (box_distance2(node) > best) continue;
+    if (node.count > 0) {
+      for (std::uint32_t slot = node.first; slot < node.first + node.count; ++slot) {
+        if (avoided(slot_sorted_[slot])) continue;
+        const std::array<Vec3, 3>& c = slot_corners_[slot];
+        best = std::min(best, squared_norm(p - numeric::closest_point_on_triangle(p, c[0], c[1], c[2])));
+      }
+      continue;
+    }
+    const std::uint32_t left = static_cast<std::uint32_t>(&node - nodes_.data()) + 1;
+    const bool left_first = box_distance2(nodes_[left]) <= box_distance2(nodes_[node.first]);
+    stack[size++] = left_first ? node.first : left;
+    stack[size++] = left_first ? left : node.first;
+  }
   return best;
 }
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/triangle_soup.hpp"
@@ -29,10 +30,17 @@ class TriangleBvh {
   explicit TriangleBvh(const TriangleSoup& soup);
 
   //! The triangle nearest to p and its closest point. The result is exactly that of a brute-force scan:
-  //! the smallest (squared distance, triangle index) over all triangles, each distance computed by
-  //! numeric::closest_point_on_triangle on the corners in canonical order (smallest vertex index first).
+  //! the smallest (squared distance, corner indices sorted ascending, triangle index) over all triangles,
+  //! each distance computed by numeric::closest_point_on_triangle on the corners in canonical order
+  //! (smallest vertex index first). A tie goes by the corners before the soup's order, so that the answer
+  //! does not depend on the order in which the soup lists its faces (ALGORITHM.md 0.1, 5.4).
   //! Precondition: p is finite. About O(log F) for points near the surface; O(F) in the worst case.
   NearestTriangle nearest(const Vec3& p) const;
+
+  //! The smallest squared distance from p to a triangle none of whose corners is in `vertices` (sorted
+  //! ascending), each computed as nearest() computes it; infinity when every triangle has one. For a
+  //! certificate that the nearest triangle to points near p has a corner in `vertices`. Same cost as nearest().
+  double squared_distance_avoiding(const Vec3& p, std::span<const VertexIndex> vertices) const;
 
   //! The corners of soup triangle `triangle` in canonical order. Precondition: triangle < triangle_count().
   std::array<Vec3, 3> corners(std::uint32_t triangle) const;
@@ -56,6 +64,7 @@ class TriangleBvh {
   std::vector<Node> nodes_;
   std::vector<std::array<Vec3, 3>> slot_corners_;  // canonical corners, in leaf order
   std::vector<std::uint32_t> slot_triangle_;       // soup triangle index of each slot
+  std::vector<Triangle> slot_sorted_;              // each slot's corner indices, ascending: the tie-break
   std::vector<std::uint32_t> slot_of_triangle_;    // inverse of slot_triangle_
 };
 

@@ -18,7 +18,8 @@ namespace mesh567 {
 template <class IsSafe, class KeepsAngles>
 bool accept_move(const numeric::SurfaceStars& stars, const Vec3& proposed_point, VertexIndex proposed_corner,
                  Vec3& position, VertexIndex& correspondence, IsSafe is_safe, KeepsAngles keeps_angles) {
-  if (is_safe(proposed_point, proposed_corner) && keeps_angles(proposed_point)) {
+  // The angle test first: it is the cheaper one (is_safe searches the input's nearest triangles).
+  if (keeps_angles(proposed_point) && is_safe(proposed_point, proposed_corner)) {
     position = proposed_point;
     correspondence = proposed_corner;
     return true;
@@ -36,7 +37,7 @@ bool accept_move(const numeric::SurfaceStars& stars, const Vec3& proposed_point,
 template <class IsSafe, class KeepsAngles>
 bool accept_slide(const Vec3& proposed_point, VertexIndex input_vertex, Vec3& position, IsSafe is_safe,
                   KeepsAngles keeps_angles) {
-  if (!is_safe(proposed_point, input_vertex) || !keeps_angles(proposed_point)) return false;
+  if (!keeps_angles(proposed_point) || !is_safe(proposed_point, input_vertex)) return false;
   position = proposed_point;
   return true;
 }

@@ -36,8 +36,14 @@ NearestTriangle brute_force_nearest(const TriangleSoup& soup, const Vec3& p) {
     const std::array<Vec3, 3> c = canonical(soup, soup.triangles[f]);
     const Vec3 q = numeric::closest_point_on_triangle(p, c[0], c[1], c[2]);
     const double d2 = squared_norm(p - q);
-    // Strictly smaller only: the earliest triangle wins a tie.
-    if (d2 < best.squared_distance) {
+    // A tie goes to the smaller sorted corner triple, then to the earlier triangle.
+    const auto key = [&](std::size_t g) {
+      Triangle t = soup.triangles[g];
+      std::sort(t.begin(), t.end());
+      return t;
+    };
+    if (d2 < best.squared_distance ||
+        (d2 == best.squared_distance && std::pair(key(f), f) < std::pair(key(best.triangle), std::size_t{best.triangle}))) {
       best = {static_cast<std::uint32_t>(f), q, d2, 0.0};
     }
   }
@@ -79,8 +85,8 @@ RC_GTEST_PROP(TriangleBvh, NearestMatchesBruteForceAroundAnyMesh, ()) {
   }
 }
 
-// On a vertex or an edge every incident triangle is at (nearly) zero distance: the tie-break by triangle
-// index must survive the pruning.
+// On a vertex or an edge every incident triangle is at (nearly) zero distance: the tie-break by sorted
+// corners must survive the pruning.
 RC_GTEST_PROP(TriangleBvh, NearestMatchesBruteForceOnVerticesAndEdges, ()) {
   const TriangleSoup soup = *closed_mesh();
   const TriangleBvh bvh(soup);

@@ -24,6 +24,7 @@
 
 #include "core/crease_vertices.hpp"
 #include "core/feature_vertices.hpp"
+#include "core/metrics/triangle_bvh.hpp"
 #include "core/numeric/closest_point.hpp"
 #include "core/numeric/face_geometry.hpp"
 #include "core/phases/relaxation.hpp"
@@ -32,6 +33,7 @@
 #include "reference/decimate.hpp"
 #include "reference/enhance.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
+#include "verify/support/inverted_faces.hpp"
 #include "verify/support/sharp_box.hpp"
 #include "verify/support/surface_distance.hpp"
 
@@ -198,7 +200,8 @@ RC_GTEST_PROP(Enhance, JitteredMeshReturnsOntoTheSurface, ()) {
 //! helpers: brute-force nearest input vertex, stars, rings and normals rebuilt from the face lists.
 //! `fixed` and `crease` (its input crease ends) are per soup vertex and, in this test, soup vertex
 //! i < input size is input vertex i.
-//! `reversed` holds the number of reversed faces (5.4) before the first iteration and after each one.
+//! `reversed` and `inverted` hold the numbers of reversed and of inverted faces (5.4) before the first
+//! iteration and after each flip pass and each iteration.
 struct Recomputed {
   std::vector<Vec3> positions;
   std::vector<Triangle> triangles;  // canonical, sorted
@@ -207,6 +210,8 @@ struct Recomputed {
   std::size_t flips = 0;
   std::size_t regularity_only_flips = 0;  // flips that rule 6 allows by the valences only
   std::vector<std::size_t> reversed;
+  std::vector<std::size_t> inverted;
+  std::size_t refused_as_inverted = 0;  // candidates and flips that only the inverted-face test refused
 };
 
 //! ALGORITHM.md 0.3's largest cosine, written out again.
@@ -307,6 +312,15 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
     const Vec3 direction = (normal[c[t[0]]] + normal[c[t[1]]]) + normal[c[t[2]]];
     return dot(cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]), direction) > 0.0;
   };
+  // 5.4's inverted face: against the input triangle nearest to the centroid, found by the hierarchy
+  // (metrics_triangle_bvh_test proves it answers as a brute-force scan does), the dot product written out.
+  const metrics::TriangleBvh input_triangles(input);
+  const auto inverted = [&](const Triangle& t, const std::vector<Vec3>& p) {
+    const Vec3 g = (p[t[0]] + p[t[1]] + p[t[2]]) / 3.0;
+    const std::array<Vec3, 3> r = input_triangles.corners(input_triangles.nearest(g).triangle);
+    return dot(cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]), cross(r[1] - r[0], r[2] - r[0])) < 0.0;
+  };
+  std::size_t refused_as_inverted = 0;
   const auto worst_cosine = [&](std::size_t v, const std::vector<Vec3>& q) {
     double worst = 0.0;
     for (const Triangle& t : faces_around[v]) worst = std::max(worst, largest_cosine_by_the_formula(q[t[0]], q[t[1]], q[t[2]]));
@@ -318,18 +332,25 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
     const Vec3 position = q[v];
     const VertexIndex correspondence = c[v];
     std::vector<bool> was_upright;
-    for (const Triangle& t : faces_around[v]) was_upright.push_back(upright(t, q));
+    std::vector<bool> was_inverted;
+    for (const Triangle& t : faces_around[v]) {
+      was_upright.push_back(upright(t, q));
+      was_inverted.push_back(inverted(t, q));
+    }
     const double worst_before = worst_cosine(v, q);
     q[v] = x;
     c[v] = k;
     bool ok = !keep_angles || worst_cosine(v, q) <= worst_before;
+    bool inverts = false;
     for (std::size_t f = 0; f < faces_around[v].size(); ++f) {
       const Triangle& t = faces_around[v][f];
       if (numeric::is_degenerate(q[t[0]], q[t[1]], q[t[2]]) || (was_upright[f] && !upright(t, q))) ok = false;
+      if (!was_inverted[f] && inverted(t, q)) inverts = true;
     }
     q[v] = position;
     c[v] = correspondence;
-    return ok;
+    if (ok && inverts) ++refused_as_inverted;
+    return ok && !inverts;
   };
   std::size_t regularity_only_flips = 0;
   // 5.5.1 on the directed-edge map.
@@ -366,6 +387,7 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
         continue;
       }
       if (!upright(faces[2], p) || !upright(faces[3], p)) continue;
+      const bool inverts = inverted(faces[2], p) || inverted(faces[3], p);
       // Rule 6's regularity branch (not in the last pass), counted as the number of the four vertices whose
       // valence is not 6 (what the deviation is under rule 1), rather than by the formula the
       // implementations share.
@@ -377,6 +399,10 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
                        irregular({valence[x], valence[y], valence[o1], valence[o2]});
       const bool raises_angle = std::max(cosine[2], cosine[3]) < std::max(cosine[0], cosine[1]);
       if (!raises_angle && !regularises) continue;
+      if (inverts) {
+        ++refused_as_inverted;
+        continue;
+      }
       if (!raises_angle) ++regularity_only_flips;
       for (const auto& e : {std::pair{x, y}, {y, o1}, {o1, x}, {y, x}, {x, o2}, {o2, y}}) third.erase(e);
       third[{o2, y}] = o1;
@@ -416,8 +442,10 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
     }
     c[v] = best.corner;
   }
-  Recomputed out{mesh.positions, {}, {}, 0, 0, 0, {}};
+  Recomputed out{mesh.positions, {}, {}, 0, 0, 0, {}, {}, 0};
   const auto count_reversed_now = [&](const std::vector<Vec3>& p) {
+    out.inverted.push_back(static_cast<std::size_t>(
+        std::count_if(triangles.begin(), triangles.end(), [&](const Triangle& t) { return inverted(t, p); })));
     return static_cast<std::size_t>(std::count_if(triangles.begin(), triangles.end(),
                                                   [&](const Triangle& t) { return !upright(t, p); }));
   };
@@ -479,6 +507,7 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
   }
   out.triangles = triangles;
   out.regularity_only_flips = regularity_only_flips;
+  out.refused_as_inverted = refused_as_inverted;
   return out;
 }
 
@@ -562,6 +591,12 @@ EnhanceResult check_pipeline(const TriangleSoup& input) {
   // 5.6: no flip pass and no iteration adds a reversed face.
   RC_ASSERT(std::is_sorted(recomputed.reversed.rbegin(), recomputed.reversed.rend()));
   RC_CLASSIFY(recomputed.reversed.back() < recomputed.reversed.front(), "reversed faces repaired");
+  // 5.6: nor an inverted face (5.4), counted per flip pass and iteration, and on the meshes themselves by
+  // a scan over every input triangle, as the quality metric defines it.
+  RC_ASSERT(std::is_sorted(recomputed.inverted.rbegin(), recomputed.inverted.rend()));
+  RC_ASSERT(verify::inverted_faces_by_brute_force(after, input) <= verify::inverted_faces_by_brute_force(before, input));
+  RC_CLASSIFY(recomputed.refused_as_inverted > 0, "refused only because a face would invert");
+  RC_CLASSIFY(recomputed.inverted.back() < recomputed.inverted.front(), "inverted faces repaired");
   RC_CLASSIFY(result.sliding_vertices > 0, "crease vertices slide");
   return result;
 }

@@ -1,0 +1,68 @@
+#include "core/phases/inversion_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/metrics/inverted_face.hpp"
+#include "core/numeric/face_geometry.hpp"
+
+namespace mesh567 {
+namespace {
+
+// The certificate compares distances computed with rounding (closest points, norms) whose absolute error
+// is a few ulps of the coordinate scale (the hierarchy's pruning assumes the same, triangle_bvh.cpp):
+// 2^-30 of the scale is far above it and far below any geometry.
+constexpr double kMargin = 0x1p-30;
+
+}  // namespace
+
+InversionCheck::InversionCheck(const InputSurface& surface)
+    : surface_(surface), near_(surface.positions().size()) {
+  double scale = 0.0;
+  for (const Vec3& p : surface.positions()) scale = std::max({scale, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+  margin_ = scale * kMargin;
+}
+
+const InversionCheck::Neighbourhood& InversionCheck::neighbourhood(VertexIndex j) {
+  Neighbourhood& n = near_[j];
+  if (n.built) return n;
+  const numeric::SurfaceStars& stars = surface_.stars();
+  ring_.assign(stars.neighbours(j).begin(), stars.neighbours(j).end());
+  ring_.insert(std::lower_bound(ring_.begin(), ring_.end(), j), j);
+  triangles_.clear();
+  for (const VertexIndex w : ring_) triangles_.insert(triangles_.end(), stars.triangles(w).begin(), stars.triangles(w).end());
+  // Stars list a triangle with the same canonical corners wherever it occurs.
+  std::sort(triangles_.begin(), triangles_.end());
+  triangles_.erase(std::unique(triangles_.begin(), triangles_.end()), triangles_.end());
+  const std::vector<Vec3>& p = surface_.positions();
+  n.begin = static_cast<std::uint32_t>(areas_.size());
+  for (const Triangle& t : triangles_) areas_.push_back(numeric::area_vector(p[t[0]], p[t[1]], p[t[2]]));
+  n.end = static_cast<std::uint32_t>(areas_.size());
+  n.clearance = std::sqrt(surface_.triangles().squared_distance_avoiding(p[j], ring_));
+  n.built = true;
+  return n;
+}
+
+bool InversionCheck::inverted(const Vec3& p0, const Vec3& p1, const Vec3& p2, const std::array<VertexIndex, 3>& hints) {
+  const Vec3 centroid = (p0 + p1 + p2) / 3.0;
+  const Vec3 area = numeric::area_vector(p0, p1, p2);
+  for (const VertexIndex j : hints) {
+    if (surface_.stars().triangles(j).empty()) continue;
+    const Neighbourhood& n = neighbourhood(j);
+    // Every triangle outside is at least clearance - e from the centroid, and j's star at most e, or at
+    // most its exact distance d when that is needed.
+    const double e = norm(centroid - surface_.positions()[j]);
+    if (!(2.0 * e + margin_ < n.clearance) &&
+        !(e + margin_ < n.clearance &&
+          e + std::sqrt(surface_.stars().project(centroid, j).distance2) + margin_ < n.clearance)) {
+      continue;
+    }
+    const bool certain = std::all_of(areas_.begin() + n.begin, areas_.begin() + n.end,
+                                     [&](const Vec3& a) { return !(dot(area, a) < 0.0); });
+    if (certain) return false;
+    break;
+  }
+  return metrics::is_inverted(surface_.triangles(), p0, p1, p2);
+}
+
+}  // namespace mesh567

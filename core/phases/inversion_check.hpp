@@ -1,0 +1,50 @@
+#pragma once
+//! Enhancement's inverted-face test (ALGORITHM.md 5.4), answered as metrics::is_inverted answers it
+//! against the input, but mostly without searching the whole input: one class for both implementations.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/phases/input_surface.hpp"
+#include "core/triangle_soup.hpp"
+#include "core/vec3.hpp"
+
+namespace mesh567 {
+
+//! For an input vertex j, its *neighbourhood* is the input triangles with a corner among j and its
+//! neighbours, and its *clearance* the distance from P_S(j) to the nearest other triangle. A point g with
+//! e + d below the clearance (by a margin far above rounding), e = |g - P_S(j)| and d <= e its distance
+//! to j's star, is nearer to that star than to any triangle outside the neighbourhood (those are at least
+//! clearance - e away), so its nearest input triangle is in
+//! the neighbourhood; when the face's area vector has a dot product >= 0 with every one of those, the face
+//! is not inverted whichever of them is nearest. Otherwise the whole input is searched. Neighbourhoods are
+//! built on first use (one search each), so an object serves one thread.
+class InversionCheck {
+ public:
+  //! `surface` must outlive this object.
+  explicit InversionCheck(const InputSurface& surface);
+
+  //! Exactly metrics::is_inverted(surface.triangles(), p0, p1, p2) for the face with canonical corners
+  //! p0, p1, p2; `hints` are input vertices near the face (its corners' correspondences), tried in order
+  //! for a neighbourhood that decides it.
+  bool inverted(const Vec3& p0, const Vec3& p1, const Vec3& p2, const std::array<VertexIndex, 3>& hints);
+
+ private:
+  struct Neighbourhood {
+    bool built = false;
+    double clearance = 0.0;
+    std::uint32_t begin = 0;  // its triangles' area vectors are areas_[begin, end)
+    std::uint32_t end = 0;
+  };
+  const Neighbourhood& neighbourhood(VertexIndex j);
+
+  const InputSurface& surface_;
+  double margin_ = 0.0;
+  std::vector<Neighbourhood> near_;
+  std::vector<Vec3> areas_;
+  std::vector<VertexIndex> ring_;
+  std::vector<Triangle> triangles_;
+};
+
+}  // namespace mesh567
