@@ -46,21 +46,35 @@ const InversionCheck::Neighbourhood& InversionCheck::neighbourhood(VertexIndex j
 bool InversionCheck::inverted(const Vec3& p0, const Vec3& p1, const Vec3& p2, const std::array<VertexIndex, 3>& hints) {
   const Vec3 centroid = (p0 + p1 + p2) / 3.0;
   const Vec3 area = numeric::area_vector(p0, p1, p2);
+  // Every triangle outside j's neighbourhood is at least clearance - e from the centroid, e its distance
+  // to P_S(j), and j's star at most e away (P_S(j) is on it), or at most its exact distance d: the cheap
+  // test 2e < clearance first for every hint, then e + d < clearance for the nearest hint only.
+  const Neighbourhood* decisive = nullptr;
+  const Neighbourhood* nearest = nullptr;
+  VertexIndex nearest_hint = 0;
+  double nearest_e = 0.0;
   for (const VertexIndex j : hints) {
     if (surface_.stars().triangles(j).empty()) continue;
     const Neighbourhood& n = neighbourhood(j);
-    // Every triangle outside is at least clearance - e from the centroid, and j's star at most e, or at
-    // most its exact distance d when that is needed.
     const double e = norm(centroid - surface_.positions()[j]);
-    if (!(2.0 * e + margin_ < n.clearance) &&
-        !(e + margin_ < n.clearance &&
-          e + std::sqrt(surface_.stars().project(centroid, j).distance2) + margin_ < n.clearance)) {
-      continue;
+    if (2.0 * e + margin_ < n.clearance) {
+      decisive = &n;
+      break;
     }
-    const bool certain = std::all_of(areas_.begin() + n.begin, areas_.begin() + n.end,
-                                     [&](const Vec3& a) { return !(dot(area, a) < 0.0); });
-    if (certain) return false;
-    break;
+    if (e + margin_ < n.clearance && (nearest == nullptr || e < nearest_e)) {
+      nearest = &n;
+      nearest_hint = j;
+      nearest_e = e;
+    }
+  }
+  if (decisive == nullptr && nearest != nullptr &&
+      nearest_e + std::sqrt(surface_.stars().project(centroid, nearest_hint).distance2) + margin_ < nearest->clearance) {
+    decisive = nearest;
+  }
+  if (decisive != nullptr &&
+      std::all_of(areas_.begin() + decisive->begin, areas_.begin() + decisive->end,
+                  [&](const Vec3& a) { return !(dot(area, a) < 0.0); })) {
+    return false;
   }
   return metrics::is_inverted(surface_.triangles(), p0, p1, p2);
 }
