@@ -14,6 +14,19 @@ namespace {
 // 2^-30 of the scale is far above it and far below any geometry.
 constexpr double kMargin = 0x1p-30;
 
+// The cone test bounds angles through cosines and sines computed with rounding: a sine found from a
+// cosine near 1 may be off by about sqrt(2^-52) = 1.5e-8, everything else by a few ulps. With the bounds
+// widened by kConeSlack and the cosine of the widest angle required to exceed kConeMargin, the exact dot
+// product of the two area vectors exceeds 1e-7 times the product of their norms, far above the rounding
+// of the computed dot product (3 * 2^-53 times that product). Squared norms outside [kTiny, kHuge] could
+// lose that relative accuracy to underflow or overflow: such a face or neighbourhood is not tested.
+constexpr double kConeSlack = 1e-7;
+constexpr double kConeMargin = 1e-6;
+constexpr double kTiny = 1e-250;
+constexpr double kHuge = 1e250;
+
+bool measurable(double squared_norm_value) { return squared_norm_value >= kTiny && squared_norm_value <= kHuge; }
+
 }  // namespace
 
 InversionCheck::InversionCheck(const InputSurface& surface)
@@ -38,9 +51,43 @@ const InversionCheck::Neighbourhood& InversionCheck::neighbourhood(VertexIndex j
   n.begin = static_cast<std::uint32_t>(areas_.size());
   for (const Triangle& t : triangles_) areas_.push_back(numeric::area_vector(p[t[0]], p[t[1]], p[t[2]]));
   n.end = static_cast<std::uint32_t>(areas_.size());
+  set_cone(n);
   n.clearance = std::sqrt(surface_.triangles().squared_distance_avoiding(p[j], ring_));
   n.built = true;
   return n;
+}
+
+void InversionCheck::set_cone(Neighbourhood& n) const {
+  // A zero area vector has a zero dot product with every face, which is not negative: it needs no cone.
+  Vec3 sum;
+  for (auto a = areas_.begin() + n.begin; a != areas_.begin() + n.end; ++a) {
+    if (*a == Vec3{}) continue;
+    const double a2 = squared_norm(*a);
+    if (!measurable(a2)) return;
+    sum = sum + *a / std::sqrt(a2);
+  }
+  const double s2 = squared_norm(sum);
+  if (!measurable(s2)) return;
+  n.axis = sum / std::sqrt(s2);
+  double cosine = 1.0;
+  for (auto a = areas_.begin() + n.begin; a != areas_.begin() + n.end; ++a) {
+    if (*a != Vec3{}) cosine = std::min(cosine, dot(n.axis, *a) / norm(*a));
+  }
+  cosine -= kConeSlack;
+  if (!(cosine > 0.0)) return;
+  n.cone_cosine = cosine;
+  n.cone_sine = std::min(1.0, std::sqrt(1.0 - cosine * cosine) + kConeSlack);
+}
+
+bool InversionCheck::within_cone(const Neighbourhood& n, const Vec3& area) {
+  const double a2 = squared_norm(area);
+  if (!(n.cone_cosine > 0.0) || !measurable(a2)) return false;
+  // cos(phi + theta) >= cos(phi) cos(theta) - sin(phi) sin(theta) with phi the face's angle to the axis and
+  // theta any neighbourhood vector's, both below 90 degrees.
+  const double cosine = dot(area, n.axis) / std::sqrt(a2) - kConeSlack;
+  if (!(cosine > 0.0)) return false;
+  const double sine = std::sqrt(std::max(0.0, 1.0 - cosine * cosine)) + kConeSlack;
+  return cosine * n.cone_cosine - sine * n.cone_sine > kConeMargin;
 }
 
 bool InversionCheck::inverted(const Vec3& p0, const Vec3& p1, const Vec3& p2, const std::array<VertexIndex, 3>& hints) {
@@ -72,8 +119,8 @@ bool InversionCheck::inverted(const Vec3& p0, const Vec3& p1, const Vec3& p2, co
     decisive = nearest;
   }
   if (decisive != nullptr &&
-      std::all_of(areas_.begin() + decisive->begin, areas_.begin() + decisive->end,
-                  [&](const Vec3& a) { return !(dot(area, a) < 0.0); })) {
+      (within_cone(*decisive, area) || std::all_of(areas_.begin() + decisive->begin, areas_.begin() + decisive->end,
+                  [&](const Vec3& a) { return !(dot(area, a) < 0.0); }))) {
     return false;
   }
   return metrics::is_inverted(surface_.triangles(), p0, p1, p2);

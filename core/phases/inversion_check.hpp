@@ -18,7 +18,8 @@ namespace mesh567 {
 //! to j's star, is nearer to that star than to any triangle outside the neighbourhood (those are at least
 //! clearance - e away), so its nearest input triangle is in
 //! the neighbourhood; when the face's area vector has a dot product >= 0 with every one of those, the face
-//! is not inverted whichever of them is nearest. Otherwise the whole input is searched. Neighbourhoods are
+//! is not inverted whichever of them is nearest (shown by a cone around the neighbourhood's area vectors
+//! when the face's area vector is far enough inside it, else one dot product each). Otherwise the whole input is searched. Neighbourhoods are
 //! built on first use (one search each), so an object serves one thread.
 class InversionCheck {
  public:
@@ -36,8 +37,17 @@ class InversionCheck {
     double clearance = 0.0;
     std::uint32_t begin = 0;  // its triangles' area vectors are areas_[begin, end)
     std::uint32_t end = 0;
+    // A cone that holds every nonzero area vector of the neighbourhood: a unit axis and bounds on the cosine
+    // (from below) and the sine (from above) of their largest angle to it; no cone when cone_cosine <= 0.
+    Vec3 axis;
+    double cone_cosine = 0.0;
+    double cone_sine = 1.0;
   };
+  //! Whether the face's area vector certainly has a dot product > 0 with every area vector of `n`: one
+  //! angle test instead of the loop, for a face well inside the cone's dual.
+  static bool within_cone(const Neighbourhood& n, const Vec3& area);
   const Neighbourhood& neighbourhood(VertexIndex j);
+  void set_cone(Neighbourhood& n) const;
 
   const InputSurface& surface_;
   double margin_ = 0.0;
