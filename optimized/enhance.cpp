@@ -270,6 +270,11 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
   std::vector<Triangle> faces;
   const std::size_t live_faces = dense.live_faces();
   InversionCheck inversion(input_surface);
+  // The guard's first tests need the neighbourhoods of these correspondences, whose searches are
+  // independent of each other.
+  inversion.prepare(correspondence, [&](std::size_t n, const auto& body) {
+    parallel_for(n, options.threads, kMinVerticesPerThread, body);
+  });
   FlipPass flip_pass(dense, correspondence, normals, inversion, options.flip_flatness);
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     result.flips += flip_pass.run(true);

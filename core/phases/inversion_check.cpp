@@ -40,8 +40,7 @@ const InversionCheck::Neighbourhood& InversionCheck::neighbourhood(VertexIndex j
   Neighbourhood& n = near_[j];
   if (n.built) return n;
   const numeric::SurfaceStars& stars = surface_.stars();
-  ring_.assign(stars.neighbours(j).begin(), stars.neighbours(j).end());
-  ring_.insert(std::lower_bound(ring_.begin(), ring_.end(), j), j);
+  ring_of(j, ring_);
   triangles_.clear();
   for (const VertexIndex w : ring_) triangles_.insert(triangles_.end(), stars.triangles(w).begin(), stars.triangles(w).end());
   // Stars list a triangle with the same canonical corners wherever it occurs.
@@ -52,9 +51,18 @@ const InversionCheck::Neighbourhood& InversionCheck::neighbourhood(VertexIndex j
   for (const Triangle& t : triangles_) areas_.push_back(numeric::area_vector(p[t[0]], p[t[1]], p[t[2]]));
   n.end = static_cast<std::uint32_t>(areas_.size());
   set_cone(n);
-  n.clearance = std::sqrt(surface_.triangles().squared_distance_avoiding(p[j], ring_));
+  if (!n.cleared) n.clearance = clearance(j, ring_);
   n.built = true;
   return n;
+}
+
+void InversionCheck::ring_of(VertexIndex j, std::vector<VertexIndex>& ring) const {
+  ring.assign(surface_.stars().neighbours(j).begin(), surface_.stars().neighbours(j).end());
+  ring.insert(std::lower_bound(ring.begin(), ring.end(), j), j);
+}
+
+double InversionCheck::clearance(VertexIndex j, std::span<const VertexIndex> ring) const {
+  return std::sqrt(surface_.triangles().squared_distance_avoiding(surface_.positions()[j], ring));
 }
 
 void InversionCheck::set_cone(Neighbourhood& n) const {

@@ -2,8 +2,11 @@
 //! Enhancement's inverted-face test (ALGORITHM.md 5.4), answered as metrics::is_inverted answers it
 //! against the input, but mostly without searching the whole input: one class for both implementations.
 
+#include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/phases/input_surface.hpp"
@@ -19,12 +22,34 @@ namespace mesh567 {
 //! clearance - e away), so its nearest input triangle is in
 //! the neighbourhood; when the face's area vector has a dot product >= 0 with every one of those, the face
 //! is not inverted whichever of them is nearest (shown by a cone around the neighbourhood's area vectors
-//! when the face's area vector is far enough inside it, else one dot product each). Otherwise the whole input is searched. Neighbourhoods are
-//! built on first use (one search each), so an object serves one thread.
+//! when the face's area vector is far enough inside it, else one dot product each). Otherwise the whole
+//! input is searched. Neighbourhoods are built on first use (one search each, unless prepare() has made
+//! it), so an object serves one thread.
 class InversionCheck {
  public:
   //! `surface` must outlive this object.
   explicit InversionCheck(const InputSurface& surface);
+
+  //! Finds the clearances of the input vertices in `vertices` (any order, repeats allowed) ahead of their
+  //! first use, the one search a neighbourhood needs: `for_each_range(n, body)` must call body(begin, end)
+  //! over ranges that cover [0, n) once each, possibly concurrently (optimized/parallel_for.hpp). Changes no
+  //! answer, only when the searches run. Not concurrently with inverted().
+  template <typename ForEachRange>
+  void prepare(std::span<const VertexIndex> vertices, const ForEachRange& for_each_range) {
+    pending_.assign(vertices.begin(), vertices.end());
+    std::sort(pending_.begin(), pending_.end());
+    pending_.erase(std::unique(pending_.begin(), pending_.end()), pending_.end());
+    for_each_range(pending_.size(), [this](std::size_t begin, std::size_t end) {
+      std::vector<VertexIndex> ring;
+      for (std::size_t i = begin; i < end; ++i) {
+        Neighbourhood& n = near_[pending_[i]];
+        if (n.built || n.cleared) continue;
+        ring_of(pending_[i], ring);
+        n.clearance = clearance(pending_[i], ring);
+        n.cleared = true;
+      }
+    });
+  }
 
   //! Exactly metrics::is_inverted(surface.triangles(), p0, p1, p2) for the face with canonical corners
   //! p0, p1, p2; `hints` are input vertices near the face (its corners' correspondences), tried in order
@@ -34,6 +59,7 @@ class InversionCheck {
  private:
   struct Neighbourhood {
     bool built = false;
+    bool cleared = false;  // clearance is known (prepare)
     double clearance = 0.0;
     std::uint32_t begin = 0;  // its triangles' area vectors are areas_[begin, end)
     std::uint32_t end = 0;
@@ -48,6 +74,10 @@ class InversionCheck {
   static bool within_cone(const Neighbourhood& n, const Vec3& area);
   const Neighbourhood& neighbourhood(VertexIndex j);
   void set_cone(Neighbourhood& n) const;
+  //! ring := j and its neighbours, ascending.
+  void ring_of(VertexIndex j, std::vector<VertexIndex>& ring) const;
+  //! j's clearance, `ring` being ring_of(j).
+  double clearance(VertexIndex j, std::span<const VertexIndex> ring) const;
 
   const InputSurface& surface_;
   double margin_ = 0.0;
@@ -55,6 +85,7 @@ class InversionCheck {
   std::vector<Vec3> areas_;
   std::vector<VertexIndex> ring_;
   std::vector<Triangle> triangles_;
+  std::vector<VertexIndex> pending_;
 };
 
 }  // namespace mesh567
