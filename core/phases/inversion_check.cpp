@@ -38,21 +38,7 @@ InversionCheck::InversionCheck(const InputSurface& surface)
 
 const InversionCheck::Neighbourhood& InversionCheck::neighbourhood(VertexIndex j) {
   Neighbourhood& n = near_[j];
-  if (n.built) return n;
-  const numeric::SurfaceStars& stars = surface_.stars();
-  ring_of(j, ring_);
-  triangles_.clear();
-  for (const VertexIndex w : ring_) triangles_.insert(triangles_.end(), stars.triangles(w).begin(), stars.triangles(w).end());
-  // Stars list a triangle with the same canonical corners wherever it occurs.
-  std::sort(triangles_.begin(), triangles_.end());
-  triangles_.erase(std::unique(triangles_.begin(), triangles_.end()), triangles_.end());
-  const std::vector<Vec3>& p = surface_.positions();
-  n.begin = static_cast<std::uint32_t>(areas_.size());
-  for (const Triangle& t : triangles_) areas_.push_back(numeric::area_vector(p[t[0]], p[t[1]], p[t[2]]));
-  n.end = static_cast<std::uint32_t>(areas_.size());
-  set_cone(n);
-  if (!n.cleared) n.clearance = clearance(j, ring_);
-  n.built = true;
+  if (!n.built) build(j, n, ring_);
   return n;
 }
 
@@ -61,26 +47,44 @@ void InversionCheck::ring_of(VertexIndex j, std::vector<VertexIndex>& ring) cons
   ring.insert(std::lower_bound(ring.begin(), ring.end(), j), j);
 }
 
-double InversionCheck::clearance(VertexIndex j, std::span<const VertexIndex> ring) const {
-  return std::sqrt(surface_.triangles().squared_distance_avoiding(surface_.positions()[j], ring));
+void InversionCheck::build(VertexIndex j, Neighbourhood& n, std::vector<VertexIndex>& ring) const {
+  ring_of(j, ring);
+  n.clearance = std::sqrt(surface_.triangles().squared_distance_avoiding(surface_.positions()[j], ring));
+  set_cone(n, ring);
+  n.built = true;
 }
 
-void InversionCheck::set_cone(Neighbourhood& n) const {
+// The stars of the ring list a triangle with two or three corners in it more than once: a triangle seen
+// twice changes neither the cone's bounds nor the dot-product test, so none is removed.
+template <typename Visit>
+void InversionCheck::for_each_area(std::span<const VertexIndex> ring, const Visit& visit) const {
+  const std::vector<Vec3>& p = surface_.positions();
+  for (const VertexIndex w : ring) {
+    for (const Triangle& t : surface_.stars().triangles(w)) {
+      if (!visit(numeric::area_vector(p[t[0]], p[t[1]], p[t[2]]))) return;
+    }
+  }
+}
+
+void InversionCheck::set_cone(Neighbourhood& n, std::span<const VertexIndex> ring) const {
   // A zero area vector has a zero dot product with every face, which is not negative: it needs no cone.
   Vec3 sum;
-  for (auto a = areas_.begin() + n.begin; a != areas_.begin() + n.end; ++a) {
-    if (*a == Vec3{}) continue;
-    const double a2 = squared_norm(*a);
-    if (!measurable(a2)) return;
-    sum = sum + *a / std::sqrt(a2);
-  }
+  bool measured = true;
+  for_each_area(ring, [&](const Vec3& a) {
+    if (a == Vec3{}) return true;
+    const double a2 = squared_norm(a);
+    measured = measurable(a2);
+    sum = sum + a / std::sqrt(a2);
+    return measured;
+  });
   const double s2 = squared_norm(sum);
-  if (!measurable(s2)) return;
+  if (!measured || !measurable(s2)) return;
   n.axis = sum / std::sqrt(s2);
   double cosine = 1.0;
-  for (auto a = areas_.begin() + n.begin; a != areas_.begin() + n.end; ++a) {
-    if (*a != Vec3{}) cosine = std::min(cosine, dot(n.axis, *a) / norm(*a));
-  }
+  for_each_area(ring, [&](const Vec3& a) {
+    if (a != Vec3{}) cosine = std::min(cosine, dot(n.axis, a) / norm(a));
+    return true;
+  });
   cosine -= kConeSlack;
   if (!(cosine > 0.0)) return;
   n.cone_cosine = cosine;
@@ -98,6 +102,16 @@ bool InversionCheck::within_cone(const Neighbourhood& n, const Vec3& area) {
   return cosine * n.cone_cosine - sine * n.cone_sine > kConeMargin;
 }
 
+bool InversionCheck::faces_along_all(VertexIndex j, const Vec3& area) {
+  ring_of(j, ring_);
+  bool along = true;
+  for_each_area(ring_, [&](const Vec3& a) {
+    along = !(dot(area, a) < 0.0);
+    return along;
+  });
+  return along;
+}
+
 bool InversionCheck::inverted(const Vec3& p0, const Vec3& p1, const Vec3& p2, const std::array<VertexIndex, 3>& hints) {
   const Vec3 centroid = (p0 + p1 + p2) / 3.0;
   const Vec3 area = numeric::area_vector(p0, p1, p2);
@@ -105,6 +119,7 @@ bool InversionCheck::inverted(const Vec3& p0, const Vec3& p1, const Vec3& p2, co
   // to P_S(j), and j's star at most e away (P_S(j) is on it), or at most its exact distance d: the cheap
   // test 2e < clearance first for every hint, then e + d < clearance for the nearest hint only.
   const Neighbourhood* decisive = nullptr;
+  VertexIndex decisive_hint = 0;
   const Neighbourhood* nearest = nullptr;
   VertexIndex nearest_hint = 0;
   double nearest_e = 0.0;
@@ -114,6 +129,7 @@ bool InversionCheck::inverted(const Vec3& p0, const Vec3& p1, const Vec3& p2, co
     const double e = norm(centroid - surface_.positions()[j]);
     if (2.0 * e + margin_ < n.clearance) {
       decisive = &n;
+      decisive_hint = j;
       break;
     }
     if (e + margin_ < n.clearance && (nearest == nullptr || e < nearest_e)) {
@@ -125,12 +141,9 @@ bool InversionCheck::inverted(const Vec3& p0, const Vec3& p1, const Vec3& p2, co
   if (decisive == nullptr && nearest != nullptr &&
       nearest_e + std::sqrt(surface_.stars().project(centroid, nearest_hint).distance2) + margin_ < nearest->clearance) {
     decisive = nearest;
+    decisive_hint = nearest_hint;
   }
-  if (decisive != nullptr &&
-      (within_cone(*decisive, area) || std::all_of(areas_.begin() + decisive->begin, areas_.begin() + decisive->end,
-                  [&](const Vec3& a) { return !(dot(area, a) < 0.0); }))) {
-    return false;
-  }
+  if (decisive != nullptr && (within_cone(*decisive, area) || faces_along_all(decisive_hint, area))) return false;
   return metrics::is_inverted(surface_.triangles(), p0, p1, p2);
 }
 

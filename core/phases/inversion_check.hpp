@@ -19,21 +19,20 @@ namespace mesh567 {
 //! neighbours, and its *clearance* the distance from P_S(j) to the nearest other triangle. A point g with
 //! e + d below the clearance (by a margin far above rounding), e = |g - P_S(j)| and d <= e its distance
 //! to j's star, is nearer to that star than to any triangle outside the neighbourhood (those are at least
-//! clearance - e away), so its nearest input triangle is in
-//! the neighbourhood; when the face's area vector has a dot product >= 0 with every one of those, the face
-//! is not inverted whichever of them is nearest (shown by a cone around the neighbourhood's area vectors
-//! when the face's area vector is far enough inside it, else one dot product each). Otherwise the whole
-//! input is searched. Neighbourhoods are built on first use (one search each, unless prepare() has made
-//! it), so an object serves one thread.
+//! clearance - e away), so its nearest input triangle is in the neighbourhood; when the face's area
+//! vector has a dot product >= 0 with every one of those, the face is not inverted whichever of them is
+//! nearest (shown by a cone around the neighbourhood's area vectors when the face's area vector is far
+//! enough inside it, else one dot product each). Otherwise the whole input is searched. Neighbourhoods are built on first use (one search each) unless prepare() has built
+//! them, so an object serves one thread.
 class InversionCheck {
  public:
   //! `surface` must outlive this object.
   explicit InversionCheck(const InputSurface& surface);
 
-  //! Finds the clearances of the input vertices in `vertices` (any order, repeats allowed) ahead of their
-  //! first use, the one search a neighbourhood needs: `for_each_range(n, body)` must call body(begin, end)
-  //! over ranges that cover [0, n) once each, possibly concurrently (optimized/parallel_for.hpp). Changes no
-  //! answer, only when the searches run. Not concurrently with inverted().
+  //! Builds the neighbourhoods of the input vertices in `vertices` (any order, repeats allowed) ahead of
+  //! their first use: `for_each_range(n, body)` must call body(begin, end) over ranges that cover [0, n)
+  //! once each, possibly concurrently (optimized/parallel_for.hpp); each neighbourhood is independent of
+  //! the others. Changes no answer, only when the work is done. Not concurrently with inverted().
   template <typename ForEachRange>
   void prepare(std::span<const VertexIndex> vertices, const ForEachRange& for_each_range) {
     pending_.assign(vertices.begin(), vertices.end());
@@ -42,11 +41,7 @@ class InversionCheck {
     for_each_range(pending_.size(), [this](std::size_t begin, std::size_t end) {
       std::vector<VertexIndex> ring;
       for (std::size_t i = begin; i < end; ++i) {
-        Neighbourhood& n = near_[pending_[i]];
-        if (n.built || n.cleared) continue;
-        ring_of(pending_[i], ring);
-        n.clearance = clearance(pending_[i], ring);
-        n.cleared = true;
+        if (!near_[pending_[i]].built) build(pending_[i], near_[pending_[i]], ring);
       }
     });
   }
@@ -59,32 +54,32 @@ class InversionCheck {
  private:
   struct Neighbourhood {
     bool built = false;
-    bool cleared = false;  // clearance is known (prepare)
     double clearance = 0.0;
-    std::uint32_t begin = 0;  // its triangles' area vectors are areas_[begin, end)
-    std::uint32_t end = 0;
     // A cone that holds every nonzero area vector of the neighbourhood: a unit axis and bounds on the cosine
     // (from below) and the sine (from above) of their largest angle to it; no cone when cone_cosine <= 0.
     Vec3 axis;
     double cone_cosine = 0.0;
     double cone_sine = 1.0;
   };
+  const Neighbourhood& neighbourhood(VertexIndex j);
+  //! ring := j and its neighbours, ascending.
+  void ring_of(VertexIndex j, std::vector<VertexIndex>& ring) const;
+  //! Fills in n, j's neighbourhood, writing nothing else; `ring` is scratch space.
+  void build(VertexIndex j, Neighbourhood& n, std::vector<VertexIndex>& ring) const;
+  void set_cone(Neighbourhood& n, std::span<const VertexIndex> ring) const;
+  //! Calls visit(area vector) for the triangles of the stars of `ring` until it returns false.
+  template <typename Visit>
+  void for_each_area(std::span<const VertexIndex> ring, const Visit& visit) const;
   //! Whether the face's area vector certainly has a dot product > 0 with every area vector of `n`: one
   //! angle test instead of the loop, for a face well inside the cone's dual.
   static bool within_cone(const Neighbourhood& n, const Vec3& area);
-  const Neighbourhood& neighbourhood(VertexIndex j);
-  void set_cone(Neighbourhood& n) const;
-  //! ring := j and its neighbours, ascending.
-  void ring_of(VertexIndex j, std::vector<VertexIndex>& ring) const;
-  //! j's clearance, `ring` being ring_of(j).
-  double clearance(VertexIndex j, std::span<const VertexIndex> ring) const;
+  //! Whether `area` has a dot product >= 0 with the area vector of every triangle of j's neighbourhood.
+  bool faces_along_all(VertexIndex j, const Vec3& area);
 
   const InputSurface& surface_;
   double margin_ = 0.0;
   std::vector<Neighbourhood> near_;
-  std::vector<Vec3> areas_;
   std::vector<VertexIndex> ring_;
-  std::vector<Triangle> triangles_;
   std::vector<VertexIndex> pending_;
 };
 
