@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 
+#include "core/canonical_triangle.hpp"
 #include "core/metrics/inverted_face.hpp"
+#include "core/numeric/closest_point.hpp"
 #include "core/numeric/face_geometry.hpp"
 
 namespace mesh567 {
@@ -55,7 +59,7 @@ void InversionCheck::build(VertexIndex j, Neighbourhood& n, std::vector<VertexIn
 }
 
 // The stars of the ring list a triangle with two or three corners in it more than once: a triangle seen
-// twice changes neither the cone's bounds nor the dot-product test, so none is removed.
+// twice changes neither the cone's bounds nor the nearest triangle, so none is removed.
 template <typename Visit>
 void InversionCheck::for_each_area(std::span<const VertexIndex> ring, const Visit& visit) const {
   const std::vector<Vec3>& p = surface_.positions();
@@ -102,14 +106,30 @@ bool InversionCheck::within_cone(const Neighbourhood& n, const Vec3& area) {
   return cosine * n.cone_cosine - sine * n.cone_sine > kConeMargin;
 }
 
-bool InversionCheck::faces_along_all(VertexIndex j, const Vec3& area) {
+std::optional<bool> InversionCheck::inverted_by_nearest_in(VertexIndex j, const Vec3& g, const Vec3& area) {
   ring_of(j, ring_);
-  bool along = true;
-  for_each_area(ring_, [&](const Vec3& a) {
-    along = !(dot(area, a) < 0.0);
-    return along;
-  });
-  return along;
+  const std::vector<Vec3>& p = surface_.positions();
+  double best = std::numeric_limits<double>::infinity();
+  Triangle best_triangle{};
+  Triangle best_sorted{};
+  bool tied = false;
+  for (const VertexIndex w : ring_) {
+    for (const Triangle& t : surface_.stars().triangles(w)) {
+      // TriangleBvh::nearest's ranking, computed as it computes it.
+      const double d2 = squared_norm(g - numeric::closest_point_on_triangle(g, p[t[0]], p[t[1]], p[t[2]]));
+      const Triangle s = sorted(t);
+      if (d2 < best || (d2 == best && s < best_sorted)) {
+        best = d2;
+        best_triangle = t;
+        best_sorted = s;
+        tied = false;
+      } else if (d2 == best && s == best_sorted && t != best_triangle) {
+        tied = true;
+      }
+    }
+  }
+  if (tied) return std::nullopt;
+  return dot(area, numeric::area_vector(p[best_triangle[0]], p[best_triangle[1]], p[best_triangle[2]])) < 0.0;
 }
 
 bool InversionCheck::inverted(const Vec3& p0, const Vec3& p1, const Vec3& p2, const std::array<VertexIndex, 3>& hints) {
@@ -143,7 +163,10 @@ bool InversionCheck::inverted(const Vec3& p0, const Vec3& p1, const Vec3& p2, co
     decisive = nearest;
     decisive_hint = nearest_hint;
   }
-  if (decisive != nullptr && (within_cone(*decisive, area) || faces_along_all(decisive_hint, area))) return false;
+  if (decisive != nullptr) {
+    if (within_cone(*decisive, area)) return false;
+    if (const std::optional<bool> answer = inverted_by_nearest_in(decisive_hint, centroid, area)) return *answer;
+  }
   return metrics::is_inverted(surface_.triangles(), p0, p1, p2);
 }
 

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -19,11 +20,12 @@ namespace mesh567 {
 //! neighbours, and its *clearance* the distance from P_S(j) to the nearest other triangle. A point g with
 //! e + d below the clearance (by a margin far above rounding), e = |g - P_S(j)| and d <= e its distance
 //! to j's star, is nearer to that star than to any triangle outside the neighbourhood (those are at least
-//! clearance - e away), so its nearest input triangle is in the neighbourhood; when the face's area
-//! vector has a dot product >= 0 with every one of those, the face is not inverted whichever of them is
-//! nearest (shown by a cone around the neighbourhood's area vectors when the face's area vector is far
-//! enough inside it, else one dot product each). Otherwise the whole input is searched. Neighbourhoods are built on first use (one search each) unless prepare() has built
-//! them, so an object serves one thread.
+//! clearance - e away), so its nearest input triangle is in the neighbourhood. When a cone around the
+//! neighbourhood's area vectors shows that the face's area vector has a positive dot product with every
+//! one of them, the face is not inverted whichever of them is nearest; otherwise the nearest of them, found
+//! as the whole input's nearest is, decides. Without a certificate the whole input is searched.
+//! Neighbourhoods are built on first use (one search each) unless prepare() has built them, so an object
+//! serves one thread.
 class InversionCheck {
  public:
   //! `surface` must outlive this object.
@@ -73,8 +75,11 @@ class InversionCheck {
   //! Whether the face's area vector certainly has a dot product > 0 with every area vector of `n`: one
   //! angle test instead of the loop, for a face well inside the cone's dual.
   static bool within_cone(const Neighbourhood& n, const Vec3& area);
-  //! Whether `area` has a dot product >= 0 with the area vector of every triangle of j's neighbourhood.
-  bool faces_along_all(VertexIndex j, const Vec3& area);
+  //! Whether the face with area vector `area` and centroid g is inverted against the triangle of j's
+  //! neighbourhood nearest to g, ranked as TriangleBvh::nearest ranks them (which is the input's nearest
+  //! when the certificate holds); nullopt when two triangles on the same three corners tie, as only the
+  //! soup's order decides between them.
+  std::optional<bool> inverted_by_nearest_in(VertexIndex j, const Vec3& g, const Vec3& area);
 
   const InputSurface& surface_;
   double margin_ = 0.0;
