@@ -1,13 +1,16 @@
 // Enhancement's inverted-face test (ALGORITHM.md 5.4, core/phases/inversion_check.hpp) gives exactly the
 // quality metric's answer, which a brute-force scan over every input triangle gives too: known answers
 // inside a thin slab, where the nearest input face of a face lying just above the bottom is the bottom,
-// and a property over faces scattered near generated meshes and thin boxes, with hints near and far.
+// and a property over faces scattered near generated meshes and thin boxes, with hints near and far, with
+// neighbourhoods built on first use and ahead (prepare).
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
 #include <array>
 #include <cmath>
+#include <cstddef>
+#include <vector>
 
 #include "core/metrics/inverted_face.hpp"
 #include "core/phases/input_surface.hpp"
@@ -65,6 +68,14 @@ TEST(InversionCheck, ZeroAreaFaceIsNeverInverted) {
 void check_scattered_faces(const TriangleSoup& input, double spread) {
   const InputSurface surface(input, 0.15);
   InversionCheck check(surface);
+  // Built ahead for every input vertex, in two ranges: the neighbourhoods are those built on first use.
+  InversionCheck prepared(surface);
+  std::vector<VertexIndex> every_vertex(input.positions.size());
+  for (VertexIndex j = 0; j < every_vertex.size(); ++j) every_vertex[j] = j;
+  prepared.prepare(every_vertex, [](std::size_t n, const auto& body) {
+    body(0, n / 2);
+    body(n / 2, n);
+  });
   Vec3 lo = input.positions.front(), hi = lo;
   for (const Vec3& p : input.positions) {
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
@@ -90,6 +101,7 @@ void check_scattered_faces(const TriangleSoup& input, double spread) {
     const bool want = inverted_by_brute_force(p[0], p[1], p[2], input);
     RC_ASSERT(metrics::is_inverted(surface.triangles(), p[0], p[1], p[2]) == want);
     RC_ASSERT(check.inverted(p[0], p[1], p[2], hints) == want);
+    RC_ASSERT(prepared.inverted(p[0], p[1], p[2], hints) == want);
     inverted += want ? 1 : 0;
   }
   RC_CLASSIFY(inverted > 0, "some inverted");
