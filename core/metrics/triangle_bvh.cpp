@@ -204,17 +204,25 @@ double TriangleBvh::squared_distance_avoiding(const Vec3& p, std::span<const Ver
                        squared_gap(p.z, node.lo[2], node.hi[2]);
     return sum * kBoxShrink;
   };
+  // `vertices` is a star's ring, a handful of indices: a scan beats a binary search.
   const auto avoided = [&](const Triangle& t) {
     return std::any_of(t.begin(), t.end(),
-                       [&](VertexIndex w) { return std::binary_search(vertices.begin(), vertices.end(), w); });
+                       [&](VertexIndex w) { return std::find(vertices.begin(), vertices.end(), w) != vertices.end(); });
   };
   double best = std::numeric_limits<double>::infinity();
-  std::array<std::uint32_t, kStackSize> stack;
+  // As in nearest(): each box's distance is computed once, when its parent is opened, and the nearer child
+  // is searched first.
+  struct Pending {
+    std::uint32_t node;
+    double distance2;
+  };
+  std::array<Pending, kStackSize> stack;
   std::size_t size = 0;
-  stack[size++] = 0;
+  stack[size++] = {0, box_distance2(nodes_[0])};
   while (size > 0) {
-    const Node& node = nodes_[stack[--size]];
-    if (box_distance2(node) > best) continue;
+    const Pending pending = stack[--size];
+    if (pending.distance2 > best) continue;
+    const Node& node = nodes_[pending.node];
     if (node.count > 0) {
       for (std::uint32_t slot = node.first; slot < node.first + node.count; ++slot) {
         if (avoided(slot_sorted_[slot])) continue;
@@ -223,10 +231,11 @@ double TriangleBvh::squared_distance_avoiding(const Vec3& p, std::span<const Ver
       }
       continue;
     }
-    const std::uint32_t left = static_cast<std::uint32_t>(&node - nodes_.data()) + 1;
-    const bool left_first = box_distance2(nodes_[left]) <= box_distance2(nodes_[node.first]);
-    stack[size++] = left_first ? node.first : left;
-    stack[size++] = left_first ? left : node.first;
+    Pending closer{pending.node + 1, box_distance2(nodes_[pending.node + 1])};
+    Pending farther{node.first, box_distance2(nodes_[node.first])};
+    if (farther.distance2 < closer.distance2) std::swap(closer, farther);
+    if (farther.distance2 <= best) stack[size++] = farther;
+    if (closer.distance2 <= best) stack[size++] = closer;
   }
   return best;
 }
