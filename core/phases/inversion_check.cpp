@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 
+#include "core/canonical_triangle.hpp"
 #include "core/metrics/inverted_face.hpp"
+#include "core/numeric/closest_point.hpp"
 #include "core/numeric/face_geometry.hpp"
 
 namespace mesh567 {
@@ -13,6 +17,19 @@ namespace {
 // is a few ulps of the coordinate scale (the hierarchy's pruning assumes the same, triangle_bvh.cpp):
 // 2^-30 of the scale is far above it and far below any geometry.
 constexpr double kMargin = 0x1p-30;
+
+// The cone test bounds angles through cosines and sines computed with rounding: a sine found from a
+// cosine near 1 may be off by about sqrt(2^-52) = 1.5e-8, everything else by a few ulps. With the bounds
+// widened by kConeSlack and the cosine of the widest angle required to exceed kConeMargin, the exact dot
+// product of the two area vectors exceeds 1e-7 times the product of their norms, far above the rounding
+// of the computed dot product (3 * 2^-53 times that product). Squared norms outside [kTiny, kHuge] could
+// lose that relative accuracy to underflow or overflow: such a face or neighbourhood is not tested.
+constexpr double kConeSlack = 1e-7;
+constexpr double kConeMargin = 1e-6;
+constexpr double kTiny = 1e-250;
+constexpr double kHuge = 1e250;
+
+bool measurable(double squared_norm_value) { return squared_norm_value >= kTiny && squared_norm_value <= kHuge; }
 
 }  // namespace
 
@@ -25,22 +42,94 @@ InversionCheck::InversionCheck(const InputSurface& surface)
 
 const InversionCheck::Neighbourhood& InversionCheck::neighbourhood(VertexIndex j) {
   Neighbourhood& n = near_[j];
-  if (n.built) return n;
-  const numeric::SurfaceStars& stars = surface_.stars();
-  ring_.assign(stars.neighbours(j).begin(), stars.neighbours(j).end());
-  ring_.insert(std::lower_bound(ring_.begin(), ring_.end(), j), j);
-  triangles_.clear();
-  for (const VertexIndex w : ring_) triangles_.insert(triangles_.end(), stars.triangles(w).begin(), stars.triangles(w).end());
-  // Stars list a triangle with the same canonical corners wherever it occurs.
-  std::sort(triangles_.begin(), triangles_.end());
-  triangles_.erase(std::unique(triangles_.begin(), triangles_.end()), triangles_.end());
-  const std::vector<Vec3>& p = surface_.positions();
-  n.begin = static_cast<std::uint32_t>(areas_.size());
-  for (const Triangle& t : triangles_) areas_.push_back(numeric::area_vector(p[t[0]], p[t[1]], p[t[2]]));
-  n.end = static_cast<std::uint32_t>(areas_.size());
-  n.clearance = std::sqrt(surface_.triangles().squared_distance_avoiding(p[j], ring_));
-  n.built = true;
+  if (!n.built) build(j, n, ring_);
   return n;
+}
+
+void InversionCheck::ring_of(VertexIndex j, std::vector<VertexIndex>& ring) const {
+  ring.assign(surface_.stars().neighbours(j).begin(), surface_.stars().neighbours(j).end());
+  ring.insert(std::lower_bound(ring.begin(), ring.end(), j), j);
+}
+
+void InversionCheck::build(VertexIndex j, Neighbourhood& n, std::vector<VertexIndex>& ring) const {
+  ring_of(j, ring);
+  n.clearance = std::sqrt(surface_.triangles().squared_distance_avoiding(surface_.positions()[j], ring));
+  set_cone(n, ring);
+  n.built = true;
+}
+
+// The stars of the ring list a triangle with two or three corners in it more than once: a triangle seen
+// twice changes neither the cone's bounds nor the nearest triangle, so none is removed.
+template <typename Visit>
+void InversionCheck::for_each_area(std::span<const VertexIndex> ring, const Visit& visit) const {
+  const std::vector<Vec3>& p = surface_.positions();
+  for (const VertexIndex w : ring) {
+    for (const Triangle& t : surface_.stars().triangles(w)) {
+      if (!visit(numeric::area_vector(p[t[0]], p[t[1]], p[t[2]]))) return;
+    }
+  }
+}
+
+void InversionCheck::set_cone(Neighbourhood& n, std::span<const VertexIndex> ring) const {
+  // A zero area vector has a zero dot product with every face, which is not negative: it needs no cone.
+  Vec3 sum;
+  bool measured = true;
+  for_each_area(ring, [&](const Vec3& a) {
+    if (a == Vec3{}) return true;
+    const double a2 = squared_norm(a);
+    measured = measurable(a2);
+    sum = sum + a / std::sqrt(a2);
+    return measured;
+  });
+  const double s2 = squared_norm(sum);
+  if (!measured || !measurable(s2)) return;
+  n.axis = sum / std::sqrt(s2);
+  double cosine = 1.0;
+  for_each_area(ring, [&](const Vec3& a) {
+    if (a != Vec3{}) cosine = std::min(cosine, dot(n.axis, a) / norm(a));
+    return true;
+  });
+  cosine -= kConeSlack;
+  if (!(cosine > 0.0)) return;
+  n.cone_cosine = cosine;
+  n.cone_sine = std::min(1.0, std::sqrt(1.0 - cosine * cosine) + kConeSlack);
+}
+
+bool InversionCheck::within_cone(const Neighbourhood& n, const Vec3& area) {
+  const double a2 = squared_norm(area);
+  if (!(n.cone_cosine > 0.0) || !measurable(a2)) return false;
+  // cos(phi + theta) >= cos(phi) cos(theta) - sin(phi) sin(theta) with phi the face's angle to the axis and
+  // theta any neighbourhood vector's, both below 90 degrees.
+  const double cosine = dot(area, n.axis) / std::sqrt(a2) - kConeSlack;
+  if (!(cosine > 0.0)) return false;
+  const double sine = std::sqrt(std::max(0.0, 1.0 - cosine * cosine)) + kConeSlack;
+  return cosine * n.cone_cosine - sine * n.cone_sine > kConeMargin;
+}
+
+std::optional<bool> InversionCheck::inverted_by_nearest_in(VertexIndex j, const Vec3& g, const Vec3& area) {
+  ring_of(j, ring_);
+  const std::vector<Vec3>& p = surface_.positions();
+  double best = std::numeric_limits<double>::infinity();
+  Triangle best_triangle{};
+  Triangle best_sorted{};
+  bool tied = false;
+  for (const VertexIndex w : ring_) {
+    for (const Triangle& t : surface_.stars().triangles(w)) {
+      // TriangleBvh::nearest's ranking, computed as it computes it.
+      const double d2 = squared_norm(g - numeric::closest_point_on_triangle(g, p[t[0]], p[t[1]], p[t[2]]));
+      const Triangle s = sorted(t);
+      if (d2 < best || (d2 == best && s < best_sorted)) {
+        best = d2;
+        best_triangle = t;
+        best_sorted = s;
+        tied = false;
+      } else if (d2 == best && s == best_sorted && t != best_triangle) {
+        tied = true;
+      }
+    }
+  }
+  if (tied) return std::nullopt;
+  return dot(area, numeric::area_vector(p[best_triangle[0]], p[best_triangle[1]], p[best_triangle[2]])) < 0.0;
 }
 
 bool InversionCheck::inverted(const Vec3& p0, const Vec3& p1, const Vec3& p2, const std::array<VertexIndex, 3>& hints) {
@@ -50,6 +139,7 @@ bool InversionCheck::inverted(const Vec3& p0, const Vec3& p1, const Vec3& p2, co
   // to P_S(j), and j's star at most e away (P_S(j) is on it), or at most its exact distance d: the cheap
   // test 2e < clearance first for every hint, then e + d < clearance for the nearest hint only.
   const Neighbourhood* decisive = nullptr;
+  VertexIndex decisive_hint = 0;
   const Neighbourhood* nearest = nullptr;
   VertexIndex nearest_hint = 0;
   double nearest_e = 0.0;
@@ -59,6 +149,7 @@ bool InversionCheck::inverted(const Vec3& p0, const Vec3& p1, const Vec3& p2, co
     const double e = norm(centroid - surface_.positions()[j]);
     if (2.0 * e + margin_ < n.clearance) {
       decisive = &n;
+      decisive_hint = j;
       break;
     }
     if (e + margin_ < n.clearance && (nearest == nullptr || e < nearest_e)) {
@@ -70,11 +161,11 @@ bool InversionCheck::inverted(const Vec3& p0, const Vec3& p1, const Vec3& p2, co
   if (decisive == nullptr && nearest != nullptr &&
       nearest_e + std::sqrt(surface_.stars().project(centroid, nearest_hint).distance2) + margin_ < nearest->clearance) {
     decisive = nearest;
+    decisive_hint = nearest_hint;
   }
-  if (decisive != nullptr &&
-      std::all_of(areas_.begin() + decisive->begin, areas_.begin() + decisive->end,
-                  [&](const Vec3& a) { return !(dot(area, a) < 0.0); })) {
-    return false;
+  if (decisive != nullptr) {
+    if (within_cone(*decisive, area)) return false;
+    if (const std::optional<bool> answer = inverted_by_nearest_in(decisive_hint, centroid, area)) return *answer;
   }
   return metrics::is_inverted(surface_.triangles(), p0, p1, p2);
 }
