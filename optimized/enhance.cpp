@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -78,39 +79,50 @@ bool is_safe(std::span<const Triangle> faces, Index v, const Vec3& x, VertexInde
 }
 
 // The flip passes (§5.5.1) of one enhancement: run(true) makes one under the current positions and
-// correspondences and returns the number of flips; run(false) is the last pass (§5.5), without rule 6's
-// regularity branch.
+// correspondences and counts its flips and repair flips in the result; run(false) is the last pass (§5.5),
+// without rule 6's regularity branch.
 class FlipPass {
  public:
+  //! Built after the correspondences are set: it tests every face for being inverted once.
   FlipPass(HalfEdgeMesh& mesh, const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
            InversionCheck& inversion, double flatness)
       : mesh_(mesh), correspondence_(correspondence), normals_(normals), inversion_(inversion),
-        flatness_(flatness), valence_(mesh.valences()) {}
+        flatness_(flatness), valence_(mesh.valences()), may_be_inverted_(mesh.face_slots(), 0) {
+    for (Index f = 0; f < mesh_.face_slots(); ++f) {
+      if (!mesh_.face_live(f)) continue;
+      const Index h = mesh_.face_halfedge(f);
+      may_be_inverted_[f] = inverted(face(mesh_.tail(h), mesh_.tip(h), mesh_.opposite(h)));
+    }
+  }
 
   //! The flipped edges as (x, y) before their flips, in the order made.
   const std::vector<std::pair<Index, Index>>& flipped() const { return flipped_; }
 
-  std::size_t run(bool regularise) {
+  void run(bool regularise, EnhanceResult& result) {
     regularise_ = regularise;
     // Only flips change valences, and they update valence_ as they go.
-    std::size_t flips = 0;
     edges_in_order();
     for (const auto& [a, b, e] : order_) {
       // Rule 1 for the endpoints first: it rules out most pairs without looking the edge up.
       if (valence_[a] < 6 || valence_[b] < 6) continue;
       const Index h = halfedge(a, b, e);
-      if (h == kInvalid || !improves(h)) continue;
+      if (h == kInvalid) continue;
+      const Verdict verdict = judge(h);
+      if (verdict == Verdict::kRefused) continue;
       const Index x = mesh_.tail(h), y = mesh_.tip(h), o1 = mesh_.opposite(h);
       const Index o2 = mesh_.opposite(HalfEdgeMesh::twin(h));
+      // Rule 5: the two faces that take these slots are not inverted.
+      may_be_inverted_[mesh_.face(h)] = 0;
+      may_be_inverted_[mesh_.face(HalfEdgeMesh::twin(h))] = 0;
       mesh_.flip(HalfEdgeMesh::edge(h));
       flipped_.emplace_back(x, y);
       --valence_[x];
       --valence_[y];
       ++valence_[o1];
       ++valence_[o2];
-      ++flips;
+      ++result.flips;
+      if (verdict == Verdict::kRepairs) ++result.repair_flips;
     }
-    return flips;
   }
 
  private:
@@ -166,28 +178,50 @@ class FlipPass {
                                 {correspondence_[f.t[0]], correspondence_[f.t[1]], correspondence_[f.t[2]]});
   }
 
-  // Rules 1-6 of §5.5.1 for the edge of h = x -> y.
-  bool improves(Index h) {
+  bool inverted(const Face& f) {
+    return inversion_.inverted(f.p[0], f.p[1], f.p[2],
+                               {correspondence_[f.t[0]], correspondence_[f.t[1]], correspondence_[f.t[2]]});
+  }
+  // Whether the face in slot `slot`, f, is inverted. Only a face that was inverted when the passes began
+  // and has kept its slot since can be: no move makes a face inverted (§5.5.2 test 3), nor does a flip
+  // (rule 5). So the test runs for those alone, and one found repaired is never tested again.
+  bool inverted_in(Index slot, const Face& f) {
+    if (!may_be_inverted_[slot]) return false;
+    may_be_inverted_[slot] = inverted(f);
+    return may_be_inverted_[slot] != 0;
+  }
+
+  enum class Verdict { kRefused, kImproves, kRepairs };
+
+  // Rules 1-6 of §5.5.1, or a repair flip's tests, for the edge of h = x -> y.
+  Verdict judge(Index h) {
     const Index x = mesh_.tail(h), y = mesh_.tip(h), o1 = mesh_.opposite(h);
     const Index o2 = mesh_.opposite(HalfEdgeMesh::twin(h));
-    if (valence_[x] < 6 || valence_[y] < 6 || valence_[o1] > 6 || valence_[o2] > 6) return false;
+    if (valence_[x] < 6 || valence_[y] < 6 || valence_[o1] > 6 || valence_[o2] > 6) return Verdict::kRefused;
     const Face f1 = face(x, y, o1), f2 = face(y, x, o2), g1 = face(o2, y, o1), g2 = face(o1, x, o2);
     if (numeric::is_degenerate(g1.p[0], g1.p[1], g1.p[2]) || numeric::is_degenerate(g2.p[0], g2.p[1], g2.p[2])) {
-      return false;
+      return Verdict::kRefused;
     }
+    const bool repair = inverted_in(mesh_.face(h), f1) || inverted_in(mesh_.face(HalfEdgeMesh::twin(h)), f2);
     // Most edges of a relaxed mesh fail rule 6, so it is tested before rule 2's walk around o1 and the
     // normals (only the conjunction of the rules matters).
-    if (!(regularise_ && flip_lowers_valence_deviation(valence_[x], valence_[y], valence_[o1], valence_[o2])) &&
+    if (!repair && !(regularise_ && flip_lowers_valence_deviation(valence_[x], valence_[y], valence_[o1], valence_[o2])) &&
         !(std::max(shape(g1), shape(g2)) < std::max(shape(f1), shape(f2)))) {
-      return false;
+      return Verdict::kRefused;
     }
-    if (mesh_.find_halfedge(o1, o2) != kInvalid) return false;
-    const Vec3 n1 = normal(f1), n2 = normal(f2), m1 = normal(g1), m2 = normal(g2);
-    if (!(dot(n1, n2) >= flatness_)) return false;
-    for (const Vec3& m : {m1, m2}) {
-      if (!(dot(m, n1) >= flatness_) || !(dot(m, n2) >= flatness_)) return false;
+    if (mesh_.find_halfedge(o1, o2) != kInvalid) return Verdict::kRefused;
+    const Vec3 m1 = normal(g1), m2 = normal(g2);
+    if (repair) {
+      if (!(dot(m1, m2) >= flatness_)) return Verdict::kRefused;
+    } else {
+      const Vec3 n1 = normal(f1), n2 = normal(f2);
+      if (!(dot(n1, n2) >= flatness_)) return Verdict::kRefused;
+      for (const Vec3& m : {m1, m2}) {
+        if (!(dot(m, n1) >= flatness_) || !(dot(m, n2) >= flatness_)) return Verdict::kRefused;
+      }
     }
-    return acceptable(g1) && acceptable(g2);
+    if (!acceptable(g1) || !acceptable(g2)) return Verdict::kRefused;
+    return repair ? Verdict::kRepairs : Verdict::kImproves;
   }
 
   HalfEdgeMesh& mesh_;
@@ -199,6 +233,7 @@ class FlipPass {
   std::vector<Index> valence_;
   std::vector<Pair> order_;
   std::vector<std::pair<Index, Index>> flipped_;
+  std::vector<std::uint8_t> may_be_inverted_;  // by face slot
 };
 
 }  // namespace
@@ -277,7 +312,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
   });
   FlipPass flip_pass(dense, correspondence, normals, inversion, options.flip_flatness);
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
-    result.flips += flip_pass.run(true);
+    flip_pass.run(true, result);
     parallel_for(movable.size(), options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
       std::vector<Index> ring;
       for (std::size_t i = begin; i < end; ++i) {
@@ -323,7 +358,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
       options.on_progress({Stage::enhance, result.iterations, static_cast<std::size_t>(options.iterations), live_faces});
     }
   }
-  result.flips += flip_pass.run(false);
+  flip_pass.run(false, result);
   // The same flips in the same order give the mesh the dense copy's connectivity.
   for (const auto& [x, y] : flip_pass.flipped()) mesh.flip(HalfEdgeMesh::edge(mesh.find_halfedge(live[x], live[y])));
   for (const Index i : movable) mesh.set_position(live[i], dense.position(i));

@@ -104,36 +104,57 @@ FaceShape shape(const Mesh& mesh, const Triangle& face) {
   return {numeric::unit_normal(p0, p1, p2), numeric::largest_cosine(p0, p1, p2), numeric::is_degenerate(p0, p1, p2)};
 }
 
-//! ALGORITHM.md 5.5.1 rules 1-6 for edge (x, y) with faces (x, y, o1) and (y, x, o2); rule 6's regularity
-//! branch only when `regularise` (every pass but the last).
-bool flip_improves(const Mesh& mesh, VertexIndex x, VertexIndex y, VertexIndex o1, VertexIndex o2,
-                   const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
-                   InversionCheck& inversion, double flatness, bool regularise) {
+//! Whether face t, canonical corners at their current positions, is inverted against the input
+//! (ALGORITHM.md 5.4).
+bool inverted(const Mesh& mesh, Triangle t, const std::vector<VertexIndex>& correspondence, InversionCheck& inversion) {
+  t = canonical(t);
+  return inversion.inverted(to_vec3(mesh.point(VH(static_cast<int>(t[0])))), to_vec3(mesh.point(VH(static_cast<int>(t[1])))),
+                            to_vec3(mesh.point(VH(static_cast<int>(t[2])))),
+                            {correspondence[t[0]], correspondence[t[1]], correspondence[t[2]]});
+}
+
+enum class FlipVerdict { kRefused, kImproves, kRepairs };
+
+//! ALGORITHM.md 5.5.1 rules 1-6, or the repair flip's tests, for edge (x, y) with faces (x, y, o1) and
+//! (y, x, o2); rule 6's regularity branch only when `regularise` (every pass but the last).
+FlipVerdict judge_flip(const Mesh& mesh, VertexIndex x, VertexIndex y, VertexIndex o1, VertexIndex o2,
+                       const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
+                       InversionCheck& inversion, double flatness, bool regularise) {
   const auto valence = [&](VertexIndex v) { return mesh.valence(VH(static_cast<int>(v))); };
-  if (valence(x) < 6 || valence(y) < 6 || valence(o1) > 6 || valence(o2) > 6) return false;
-  if (mesh.find_halfedge(VH(static_cast<int>(o1)), VH(static_cast<int>(o2))).is_valid()) return false;
+  if (valence(x) < 6 || valence(y) < 6 || valence(o1) > 6 || valence(o2) > 6) return FlipVerdict::kRefused;
+  if (mesh.find_halfedge(VH(static_cast<int>(o1)), VH(static_cast<int>(o2))).is_valid()) return FlipVerdict::kRefused;
   const FaceShape f1 = shape(mesh, {x, y, o1});
   const FaceShape f2 = shape(mesh, {y, x, o2});
   const FaceShape g1 = shape(mesh, {o2, y, o1});
   const FaceShape g2 = shape(mesh, {o1, x, o2});
-  if (g1.degenerate || g2.degenerate) return false;
-  if (!(dot(f1.normal, f2.normal) >= flatness)) return false;
-  for (const FaceShape* g : {&g1, &g2}) {
-    if (!(dot(g->normal, f1.normal) >= flatness) || !(dot(g->normal, f2.normal) >= flatness)) return false;
+  if (g1.degenerate || g2.degenerate) return FlipVerdict::kRefused;
+  const bool repair = inverted(mesh, {x, y, o1}, correspondence, inversion) ||
+                      inverted(mesh, {y, x, o2}, correspondence, inversion);
+  if (repair) {
+    if (!(dot(g1.normal, g2.normal) >= flatness)) return FlipVerdict::kRefused;
+  } else {
+    if (!(dot(f1.normal, f2.normal) >= flatness)) return FlipVerdict::kRefused;
+    for (const FaceShape* g : {&g1, &g2}) {
+      if (!(dot(g->normal, f1.normal) >= flatness) || !(dot(g->normal, f2.normal) >= flatness)) {
+        return FlipVerdict::kRefused;
+      }
+    }
+    if (!(std::max(g1.largest_cosine, g2.largest_cosine) < std::max(f1.largest_cosine, f2.largest_cosine) ||
+          (regularise && flip_lowers_valence_deviation(valence(x), valence(y), valence(o1), valence(o2))))) {
+      return FlipVerdict::kRefused;
+    }
   }
-  if (!(std::max(g1.largest_cosine, g2.largest_cosine) < std::max(f1.largest_cosine, f2.largest_cosine) ||
-        (regularise && flip_lowers_valence_deviation(valence(x), valence(y), valence(o1), valence(o2))))) {
-    return false;
+  if (!acceptable(mesh, {o2, y, o1}, correspondence, normals, inversion) ||
+      !acceptable(mesh, {o1, x, o2}, correspondence, normals, inversion)) {
+    return FlipVerdict::kRefused;
   }
-  // Rule 5 last: it is the costly one (two nearest-triangle searches).
-  return acceptable(mesh, {o2, y, o1}, correspondence, normals, inversion) &&
-         acceptable(mesh, {o1, x, o2}, correspondence, normals, inversion);
+  return repair ? FlipVerdict::kRepairs : FlipVerdict::kImproves;
 }
 
 //! One flip pass (ALGORITHM.md 5.5.1): the vertex pairs that are edges at its start, ascending by
-//! (min, max); returns the number of flips. `regularise` is false for the last pass (5.5).
-std::size_t flip_pass(Mesh& mesh, const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
-                      InversionCheck& inversion, double flatness, bool regularise) {
+//! (min, max); counts its flips and repair flips in `result`. `regularise` is false for the last pass (5.5).
+void flip_pass(Mesh& mesh, const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
+               InversionCheck& inversion, double flatness, bool regularise, EnhanceResult& result) {
   std::vector<std::pair<VertexIndex, VertexIndex>> pairs;
   for (const Mesh::EdgeHandle e : mesh.edges()) {
     const auto a = static_cast<VertexIndex>(mesh.from_vertex_handle(mesh.halfedge_handle(e, 0)).idx());
@@ -141,7 +162,6 @@ std::size_t flip_pass(Mesh& mesh, const std::vector<VertexIndex>& correspondence
     pairs.emplace_back(std::min(a, b), std::max(a, b));
   }
   std::sort(pairs.begin(), pairs.end());
-  std::size_t flips = 0;
   for (const auto& [a, b] : pairs) {
     if (mesh.valence(VH(static_cast<int>(a))) < 6 || mesh.valence(VH(static_cast<int>(b))) < 6) continue;
     const Mesh::HalfedgeHandle h = mesh.find_halfedge(VH(static_cast<int>(a)), VH(static_cast<int>(b)));
@@ -149,11 +169,12 @@ std::size_t flip_pass(Mesh& mesh, const std::vector<VertexIndex>& correspondence
     const auto o1 = static_cast<VertexIndex>(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)).idx());
     const Mesh::HalfedgeHandle t = mesh.opposite_halfedge_handle(h);
     const auto o2 = static_cast<VertexIndex>(mesh.to_vertex_handle(mesh.next_halfedge_handle(t)).idx());
-    if (!flip_improves(mesh, a, b, o1, o2, correspondence, normals, inversion, flatness, regularise)) continue;
+    const FlipVerdict verdict = judge_flip(mesh, a, b, o1, o2, correspondence, normals, inversion, flatness, regularise);
+    if (verdict == FlipVerdict::kRefused) continue;
     mesh.flip(mesh.edge_handle(h));
-    ++flips;
+    ++result.flips;
+    if (verdict == FlipVerdict::kRepairs) ++result.repair_flips;
   }
-  return flips;
 }
 
 }  // namespace
@@ -207,7 +228,7 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
   std::size_t live_faces = 0;
   for ([[maybe_unused]] const Mesh::FaceHandle f : mesh.faces()) ++live_faces;
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
-    result.flips += flip_pass(mesh, correspondence, normals, inversion, options.flip_flatness, true);
+    flip_pass(mesh, correspondence, normals, inversion, options.flip_flatness, true, result);
     for (const VH v : mesh.vertices()) start[static_cast<std::size_t>(v.idx())] = to_vec3(mesh.point(v));
     for (const VH v : mesh.vertices()) {
       const std::size_t i = static_cast<std::size_t>(v.idx());
@@ -251,7 +272,7 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
     }
   }
   if (options.iterations > 0) {
-    result.flips += flip_pass(mesh, correspondence, normals, inversion, options.flip_flatness, false);
+    flip_pass(mesh, correspondence, normals, inversion, options.flip_flatness, false, result);
   }
   return result;
 }

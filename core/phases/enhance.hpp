@@ -40,9 +40,11 @@ struct EnhanceResult {
   //! projection of the vertex's current position, or a crease vertex's slide, so the vertex stayed where
   //! it was.
   std::size_t rejected_moves = 0;
-  //! Edges flipped to raise the smaller minimum angle of their two faces or to bring their four vertices'
-  //! valences nearer 6 (ALGORITHM.md 5.5.1 rule 6), over all flip passes.
+  //! Edges flipped to raise the smaller minimum angle of their two faces, to bring their four vertices'
+  //! valences nearer 6 (ALGORITHM.md 5.5.1 rule 6) or to replace an inverted face, over all flip passes.
   std::size_t flips = 0;
+  //! The flips among them that replaced an inverted face (ALGORITHM.md 5.5.1, repair flips).
+  std::size_t repair_flips = 0;
 
   friend bool operator==(const EnhanceResult&, const EnhanceResult&) = default;
 };

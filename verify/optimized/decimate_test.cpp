@@ -26,6 +26,7 @@
 #include "verify/optimized/differential.hpp"
 #include "verify/optimized/real_meshes.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
+#include "verify/support/folded_quad.hpp"
 #include "verify/support/mesh_invariants.hpp"
 #include "verify/support/sharp_box.hpp"
 
@@ -207,6 +208,7 @@ RC_GTEST_PROP(OptimizedEnhancement, MatchesReference, ()) {
   RC_ASSERT(compare_enhancement(s, random_enhance_options(), &enhanced) == "");
   RC_CLASSIFY(enhanced.report.rejected_moves > 0, "some move rejected by the guard");
   RC_CLASSIFY(enhanced.report.flips > 0, "some edge flipped");
+  RC_CLASSIFY(enhanced.report.repair_flips > 0, "some inverted face flipped away");
   RC_CLASSIFY(enhanced.slid > 0, "crease vertices slid");
 }
 
@@ -217,6 +219,24 @@ RC_GTEST_PROP(OptimizedEnhancement, MatchesReferenceOnSharpBoxes, ()) {
   Enhanced enhanced;
   RC_ASSERT(compare_enhancement(s, random_enhance_options(), &enhanced) == "");
   RC_CLASSIFY(enhanced.slid > 0, "crease vertices slid");
+}
+
+// verify/support/folded_quad: the one fold only a repair flip takes out, on both sides with no vertex
+// moving (speed 0).
+TEST(OptimizedEnhancement, RepairFlipMatchesReference) {
+  const verify::FoldedQuad folded = verify::folded_quad();
+  EnhanceOptions still;
+  still.speed = 0.0;
+  still.slide_speed = 0.0;
+  still.iterations = 2;
+  const InputSurface surface(folded.input, -1.5);
+  reference::Mesh ref = reference::to_openmesh(folded.mesh);
+  HalfEdgeMesh opt = HalfEdgeMesh::from_soup(folded.mesh);
+  const EnhanceResult rr = reference::enhance(ref, surface, still);
+  const EnhanceResult orr = enhance(opt, surface, still);
+  EXPECT_EQ(verify::first_difference(opt.to_soup(), reference::to_soup(ref)), "");
+  EXPECT_EQ(orr, rr);
+  EXPECT_EQ(orr.repair_flips, 1U);
 }
 
 // CGAL's CAD meshes, where most vertices are crease vertices, through the pipeline's phases with its
@@ -240,7 +260,8 @@ TEST(OptimizedEnhancement, MatchesReferenceOnCadMeshes) {
     EXPECT_GT(enhanced.report.sliding_vertices, enhanced.report.fixed_vertices);
     EXPECT_GT(enhanced.slid, enhanced.report.sliding_vertices / 4);
     std::cout << name << ": " << enhanced.slid << " of " << enhanced.report.sliding_vertices
-              << " crease vertices slid, " << enhanced.report.fixed_vertices << " fixed\n";
+              << " crease vertices slid, " << enhanced.report.fixed_vertices << " fixed, "
+              << enhanced.report.repair_flips << " repair flips\n";
   }
   if (tried == 0) GTEST_SKIP() << "MESH567_REAL_MESH_DIR not set or without anchor, joint, u";
 }

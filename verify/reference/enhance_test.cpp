@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <optional>
@@ -33,6 +34,7 @@
 #include "reference/decimate.hpp"
 #include "reference/enhance.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
+#include "verify/support/folded_quad.hpp"
 #include "verify/support/inverted_faces.hpp"
 #include "verify/support/sharp_box.hpp"
 #include "verify/support/surface_distance.hpp"
@@ -209,6 +211,7 @@ struct Recomputed {
   std::size_t rejected_moves = 0;
   std::size_t flips = 0;
   std::size_t regularity_only_flips = 0;  // flips that rule 6 allows by the valences only
+  std::size_t repair_flips = 0;           // flips that took an inverted face out (5.5.1)
   std::vector<std::size_t> reversed;
   std::vector<std::size_t> inverted;
   std::size_t refused_as_inverted = 0;  // candidates and flips that only the inverted-face test refused
@@ -353,6 +356,7 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
     return ok && !inverts;
   };
   std::size_t regularity_only_flips = 0;
+  std::size_t repair_flips = 0;
   // 5.5.1 on the directed-edge map.
   const auto flip_pass = [&](const std::vector<Vec3>& p, bool last) {
     std::vector<std::pair<VertexIndex, VertexIndex>> pairs;
@@ -381,10 +385,16 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
       const auto degenerate = [&](const Triangle& t) { return numeric::is_degenerate(p[t[0]], p[t[1]], p[t[2]]); };
       if (degenerate(faces[2]) || degenerate(faces[3])) continue;
       const double beta = options.flip_flatness;
-      if (!(dot(unit[0], unit[1]) >= beta)) continue;
-      if (!(dot(unit[2], unit[0]) >= beta && dot(unit[2], unit[1]) >= beta && dot(unit[3], unit[0]) >= beta &&
-            dot(unit[3], unit[1]) >= beta)) {
-        continue;
+      // A repair flip (one old face inverted) asks only that the new faces be flat to each other.
+      const bool repairs = inverted(faces[0], p) || inverted(faces[1], p);
+      if (repairs) {
+        if (!(dot(unit[2], unit[3]) >= beta)) continue;
+      } else {
+        if (!(dot(unit[0], unit[1]) >= beta)) continue;
+        if (!(dot(unit[2], unit[0]) >= beta && dot(unit[2], unit[1]) >= beta && dot(unit[3], unit[0]) >= beta &&
+              dot(unit[3], unit[1]) >= beta)) {
+          continue;
+        }
       }
       if (!upright(faces[2], p) || !upright(faces[3], p)) continue;
       const bool inverts = inverted(faces[2], p) || inverted(faces[3], p);
@@ -398,12 +408,16 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
           !last && irregular({valence[x] - 1, valence[y] - 1, valence[o1] + 1, valence[o2] + 1}) <
                        irregular({valence[x], valence[y], valence[o1], valence[o2]});
       const bool raises_angle = std::max(cosine[2], cosine[3]) < std::max(cosine[0], cosine[1]);
-      if (!raises_angle && !regularises) continue;
+      if (!repairs && !raises_angle && !regularises) continue;
       if (inverts) {
         ++refused_as_inverted;
         continue;
       }
-      if (!raises_angle) ++regularity_only_flips;
+      if (repairs) {
+        ++repair_flips;
+      } else if (!raises_angle) {
+        ++regularity_only_flips;
+      }
       for (const auto& e : {std::pair{x, y}, {y, o1}, {o1, x}, {y, x}, {x, o2}, {o2, y}}) third.erase(e);
       third[{o2, y}] = o1;
       third[{y, o1}] = o2;
@@ -442,7 +456,7 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
     }
     c[v] = best.corner;
   }
-  Recomputed out{mesh.positions, {}, {}, 0, 0, 0, {}, {}, 0};
+  Recomputed out{mesh.positions, {}, {}, 0, 0, 0, 0, {}, {}, 0};
   const auto count_reversed_now = [&](const std::vector<Vec3>& p) {
     out.inverted.push_back(static_cast<std::size_t>(
         std::count_if(triangles.begin(), triangles.end(), [&](const Triangle& t) { return inverted(t, p); })));
@@ -507,6 +521,7 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
   }
   out.triangles = triangles;
   out.regularity_only_flips = regularity_only_flips;
+  out.repair_flips = repair_flips;
   out.refused_as_inverted = refused_as_inverted;
   return out;
 }
@@ -573,7 +588,9 @@ EnhanceResult check_pipeline(const TriangleSoup& input) {
   RC_ASSERT(recomputed.triangles == after.triangles);
   RC_ASSERT(recomputed.rejected_moves == result.rejected_moves);
   RC_ASSERT(recomputed.flips == result.flips);
+  RC_ASSERT(recomputed.repair_flips == result.repair_flips);
   RC_CLASSIFY(recomputed.regularity_only_flips > 0, "flipped for regular valences only");
+  RC_CLASSIFY(recomputed.repair_flips > 0, "flipped an inverted face away");
 
   // A run of k iterations has the positions of the first k iterations of a longer one (flips move
   // nothing); the moves of iteration k ran on the faces after its flip pass.
@@ -761,6 +778,43 @@ TEST(Enhance, RepairsFacesFoldedIntoTheSurface) {
   EXPECT_TRUE(validate(after).valid);
   EXPECT_EQ(facing_in(after), 0U);
   for (const Vec3& p : after.positions) EXPECT_LE(distance_to_surface(p, input), 1e-12);
+}
+
+// The fold's two faces point more than 90 degrees apart, so rule 4 refuses to flip their edge and only
+// the repair flip may; with speed 0 no vertex moves, so nothing else can take the fold out.
+TEST(Enhance, RepairFlipTakesOutAFoldThatTheShapeRulesRefuse) {
+  const verify::FoldedQuad folded = verify::folded_quad();
+  ASSERT_TRUE(validate(folded.input).valid);
+  ASSERT_TRUE(validate(folded.mesh).valid);
+  ASSERT_EQ(verify::inverted_faces_by_brute_force(folded.input, folded.input), 0U);
+  ASSERT_EQ(verify::inverted_faces_by_brute_force(folded.mesh, folded.input), 1U);
+  const auto unit_normal_of = [&](const Triangle& t) {
+    return numeric::unit_normal(folded.mesh.positions[t[0]], folded.mesh.positions[t[1]], folded.mesh.positions[t[2]]);
+  };
+  const auto differs = [&](const Triangle& t) {
+    return std::find(folded.input.triangles.begin(), folded.input.triangles.end(), t) == folded.input.triangles.end();
+  };
+  std::vector<Triangle> fold;
+  std::copy_if(folded.mesh.triangles.begin(), folded.mesh.triangles.end(), std::back_inserter(fold), differs);
+  ASSERT_EQ(fold.size(), 2U);
+  EnhanceOptions still;
+  ASSERT_LT(dot(unit_normal_of(fold[0]), unit_normal_of(fold[1])), still.flip_flatness);
+  still.speed = 0.0;
+  still.slide_speed = 0.0;
+  still.iterations = 1;
+
+  Mesh mesh = to_openmesh(folded.mesh);
+  const EnhanceResult result = enhance(mesh, InputSurface(folded.input, -1.5), still);
+  const TriangleSoup after = to_soup(mesh);
+  EXPECT_EQ(result.repair_flips, 1U);
+  EXPECT_GE(result.flips, result.repair_flips);
+  EXPECT_TRUE(validate(after).valid);
+  EXPECT_EQ(verify::inverted_faces_by_brute_force(after, folded.input), 0U);
+  // A flip took the fold out, not a move.
+  ASSERT_EQ(after.positions.size(), folded.input.positions.size());
+  for (std::size_t v = 0; v < after.positions.size(); ++v) {
+    EXPECT_LE(norm(after.positions[v] - folded.input.positions[v]), 1e-12) << "vertex " << v;
+  }
 }
 
 TEST(Enhance, UnreferencedInputVertexIsNeverACorrespondence) {
