@@ -169,18 +169,15 @@ class FlipPass {
   }
   static Vec3 normal(const Face& f) { return numeric::unit_normal(f.p[0], f.p[1], f.p[2]); }
   static double shape(const Face& f) { return numeric::largest_cosine(f.p[0], f.p[1], f.p[2]); }
+  bool inverted(const Face& f) {
+    return inversion_.inverted(f.p[0], f.p[1], f.p[2],
+                               {correspondence_[f.t[0]], correspondence_[f.t[1]], correspondence_[f.t[2]]});
+  }
   // Rule 5: upright and not inverted against the input face nearest to it.
   bool acceptable(const Face& f) {
     const Vec3 direction = (normals_[correspondence_[f.t[0]]] + normals_[correspondence_[f.t[1]]]) +
                            normals_[correspondence_[f.t[2]]];
-    return numeric::faces_along(f.p[0], f.p[1], f.p[2], direction) &&
-           !inversion_.inverted(f.p[0], f.p[1], f.p[2],
-                                {correspondence_[f.t[0]], correspondence_[f.t[1]], correspondence_[f.t[2]]});
-  }
-
-  bool inverted(const Face& f) {
-    return inversion_.inverted(f.p[0], f.p[1], f.p[2],
-                               {correspondence_[f.t[0]], correspondence_[f.t[1]], correspondence_[f.t[2]]});
+    return numeric::faces_along(f.p[0], f.p[1], f.p[2], direction) && !inverted(f);
   }
   // Whether the face in slot `slot`, f, is inverted. Only a face that was inverted when the passes began
   // and has kept its slot since can be: no move makes a face inverted (§5.5.2 test 3), nor does a flip
@@ -205,8 +202,9 @@ class FlipPass {
     const bool repair = inverted_in(mesh_.face(h), f1) || inverted_in(mesh_.face(HalfEdgeMesh::twin(h)), f2);
     // Most edges of a relaxed mesh fail rule 6, so it is tested before rule 2's walk around o1 and the
     // normals (only the conjunction of the rules matters).
-    if (!repair && !(regularise_ && flip_lowers_valence_deviation(valence_[x], valence_[y], valence_[o1], valence_[o2])) &&
-        !(std::max(shape(g1), shape(g2)) < std::max(shape(f1), shape(f2)))) {
+    const bool regularises =
+        regularise_ && flip_lowers_valence_deviation(valence_[x], valence_[y], valence_[o1], valence_[o2]);
+    if (!repair && !regularises && !(std::max(shape(g1), shape(g2)) < std::max(shape(f1), shape(f2)))) {
       return Verdict::kRefused;
     }
     if (mesh_.find_halfedge(o1, o2) != kInvalid) return Verdict::kRefused;

@@ -76,6 +76,20 @@ bool is_safe(const Mesh& mesh, VH v, const Vec3& x, VertexIndex k, const std::ve
   return true;
 }
 
+//! The positions of t's corners, in t's order.
+std::array<Vec3, 3> corners_at(const Mesh& mesh, const Triangle& t) {
+  return {to_vec3(mesh.point(VH(static_cast<int>(t[0])))), to_vec3(mesh.point(VH(static_cast<int>(t[1])))),
+          to_vec3(mesh.point(VH(static_cast<int>(t[2]))))};
+}
+
+//! Whether face t, canonical corners at their current positions, is inverted against the input
+//! (ALGORITHM.md 5.4).
+bool inverted(const Mesh& mesh, Triangle t, const std::vector<VertexIndex>& correspondence, InversionCheck& inversion) {
+  t = canonical(t);
+  const std::array<Vec3, 3> p = corners_at(mesh, t);
+  return inversion.inverted(p[0], p[1], p[2], {correspondence[t[0]], correspondence[t[1]], correspondence[t[2]]});
+}
+
 //! Whether face t, canonical corners at their current positions, faces along the sum of its corners'
 //! input normals (upright, ALGORITHM.md 5.4) and is not inverted against the input face nearest to it.
 bool acceptable(const Mesh& mesh, Triangle t, const std::vector<VertexIndex>& correspondence,
@@ -83,11 +97,8 @@ bool acceptable(const Mesh& mesh, Triangle t, const std::vector<VertexIndex>& co
   t = canonical(t);
   const Vec3 direction =
       (normals[correspondence[t[0]]] + normals[correspondence[t[1]]]) + normals[correspondence[t[2]]];
-  const Vec3 p0 = to_vec3(mesh.point(VH(static_cast<int>(t[0]))));
-  const Vec3 p1 = to_vec3(mesh.point(VH(static_cast<int>(t[1]))));
-  const Vec3 p2 = to_vec3(mesh.point(VH(static_cast<int>(t[2]))));
-  return numeric::faces_along(p0, p1, p2, direction) &&
-         !inversion.inverted(p0, p1, p2, {correspondence[t[0]], correspondence[t[1]], correspondence[t[2]]});
+  const std::array<Vec3, 3> p = corners_at(mesh, t);
+  return numeric::faces_along(p[0], p[1], p[2], direction) && !inverted(mesh, t, correspondence, inversion);
 }
 
 struct FaceShape {
@@ -97,20 +108,9 @@ struct FaceShape {
 };
 
 FaceShape shape(const Mesh& mesh, const Triangle& face) {
-  const Triangle t = canonical(face);
-  const Vec3 p0 = to_vec3(mesh.point(VH(static_cast<int>(t[0]))));
-  const Vec3 p1 = to_vec3(mesh.point(VH(static_cast<int>(t[1]))));
-  const Vec3 p2 = to_vec3(mesh.point(VH(static_cast<int>(t[2]))));
-  return {numeric::unit_normal(p0, p1, p2), numeric::largest_cosine(p0, p1, p2), numeric::is_degenerate(p0, p1, p2)};
-}
-
-//! Whether face t, canonical corners at their current positions, is inverted against the input
-//! (ALGORITHM.md 5.4).
-bool inverted(const Mesh& mesh, Triangle t, const std::vector<VertexIndex>& correspondence, InversionCheck& inversion) {
-  t = canonical(t);
-  return inversion.inverted(to_vec3(mesh.point(VH(static_cast<int>(t[0])))), to_vec3(mesh.point(VH(static_cast<int>(t[1])))),
-                            to_vec3(mesh.point(VH(static_cast<int>(t[2])))),
-                            {correspondence[t[0]], correspondence[t[1]], correspondence[t[2]]});
+  const std::array<Vec3, 3> p = corners_at(mesh, canonical(face));
+  return {numeric::unit_normal(p[0], p[1], p[2]), numeric::largest_cosine(p[0], p[1], p[2]),
+          numeric::is_degenerate(p[0], p[1], p[2])};
 }
 
 enum class FlipVerdict { kRefused, kImproves, kRepairs };
@@ -169,7 +169,8 @@ void flip_pass(Mesh& mesh, const std::vector<VertexIndex>& correspondence, const
     const auto o1 = static_cast<VertexIndex>(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)).idx());
     const Mesh::HalfedgeHandle t = mesh.opposite_halfedge_handle(h);
     const auto o2 = static_cast<VertexIndex>(mesh.to_vertex_handle(mesh.next_halfedge_handle(t)).idx());
-    const FlipVerdict verdict = judge_flip(mesh, a, b, o1, o2, correspondence, normals, inversion, flatness, regularise);
+    const FlipVerdict verdict =
+        judge_flip(mesh, a, b, o1, o2, correspondence, normals, inversion, flatness, regularise);
     if (verdict == FlipVerdict::kRefused) continue;
     mesh.flip(mesh.edge_handle(h));
     ++result.flips;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/generate/closed_meshes.hpp"
+#include "core/vertex_valences.hpp"
 
 namespace mesh567::verify {
 namespace {
@@ -34,10 +35,7 @@ VertexIndex third(const Triangle& t, VertexIndex u, VertexIndex v) {
 FoldedQuad folded_quad() {
   FoldedQuad result{generate::ellipsoid(8), {}};
   TriangleSoup& input = result.input;
-  std::vector<int> valence(input.positions.size(), 0);
-  for (const Triangle& t : input.triangles) {
-    for (const VertexIndex v : t) ++valence[v];
-  }
+  const std::vector<int> valence = vertex_valences(input);
   for (const Triangle& t : input.triangles) {
     const VertexIndex a = t[0], b = t[1];
     const std::size_t f1 = *face_with(input, a, b);
