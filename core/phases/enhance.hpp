@@ -20,6 +20,9 @@ struct EnhanceOptions {
   //! A flip needs the unit normals of its two faces, and of the two faces it makes against each of them,
   //! to have dot products >= this (ALGORITHM.md 5.5.1), so no edge along a sharp crease is flipped.
   double flip_flatness = 0.5;
+  //! Each iteration starts with a length pass (ALGORITHM.md 5.5.0) that collapses short edges and splits
+  //! long ones, keeping every valence in 5..7, the face count within 0.99..1.04 of enhancement's start.
+  bool equalise_lengths = true;
   //! Threads for the optimized implementation's first correspondences (§5.4) and each iteration's
   //! proposals (§5.5), split into contiguous vertex ranges; 0 means std::thread::hardware_concurrency().
   //! The acceptance pass stays sequential, so the result does not depend on it; the reference runs on
@@ -45,6 +48,10 @@ struct EnhanceResult {
   std::size_t flips = 0;
   //! The flips among them that replaced an inverted face (ALGORITHM.md 5.5.1, repair flips).
   std::size_t repair_flips = 0;
+  //! Short edges collapsed and long edges split by the length passes (ALGORITHM.md 5.5.0), each with the
+  //! spoke flip it may need.
+  std::size_t collapses = 0;
+  std::size_t splits = 0;
 
   friend bool operator==(const EnhanceResult&, const EnhanceResult&) = default;
 };

@@ -4,7 +4,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/canonical_triangle.hpp"
 #include "core/feature_vertices.hpp"
+#include "core/numeric/face_geometry.hpp"
 
 namespace mesh567 {
 namespace {
@@ -27,6 +29,12 @@ InputSurface::InputSurface(const TriangleSoup& soup, double rigidity)
 
 InputSurface::InputSurface(const TriangleSoup& soup, const ValidationReport& validation, double rigidity)
     : stars_(validated(soup, validation, rigidity)), features_(feature_vertices(soup, rigidity)),
-      creases_(crease_vertices(soup, rigidity)), rigidity_(rigidity), triangles_(soup) {}
+      creases_(crease_vertices(soup, rigidity)), rigidity_(rigidity), triangles_(soup) {
+  for (const Triangle& face : soup.triangles) {
+    const Triangle t = canonical(face);
+    const std::vector<Vec3>& p = soup.positions;
+    area_ += 0.5 * norm(numeric::area_vector(p[t[0]], p[t[1]], p[t[2]]));
+  }
+}
 
 }  // namespace mesh567

@@ -33,6 +33,9 @@ class InputSurface {
   //! its slide domain when it is a crease vertex.
   const std::vector<std::optional<CreaseEnds>>& creases() const { return creases_; }
   double rigidity() const { return rigidity_; }
+  //! The sum, in the soup's face order, of half the norm of each triangle's area vector (canonical
+  //! corners): the target of enhancement's length pass (ALGORITHM.md 5.5.0) is set from it.
+  double area() const { return area_; }
   //! The input's triangles, in the soup's order, for exact nearest-triangle queries: the same hierarchy
   //! the quality metric builds over the input (core/metrics/triangle_quality.hpp), so a face that
   //! metrics::is_inverted finds inverted against it is the face the metric counts.
@@ -43,6 +46,7 @@ class InputSurface {
   std::vector<bool> features_;
   std::vector<std::optional<CreaseEnds>> creases_;
   double rigidity_;
+  double area_ = 0.0;
   metrics::TriangleBvh triangles_;
 };
 
