@@ -20,8 +20,10 @@
 #include "core/numeric/surface_stars.hpp"
 #include "core/phases/acceptance.hpp"
 #include "core/phases/inversion_check.hpp"
+#include "core/phases/length_rules.hpp"
 #include "core/phases/relaxation.hpp"
 #include "core/phases/valence_deviation.hpp"
+#include "optimized/length_pass.hpp"
 #include "optimized/parallel_for.hpp"
 
 namespace mesh567::optimized {
@@ -80,14 +82,14 @@ bool is_safe(std::span<const Triangle> faces, Index v, const Vec3& x, VertexInde
 
 // The flip passes (§5.5.1) of one enhancement: run(true) makes one under the current positions and
 // correspondences and counts its flips and repair flips in the result; run(false) is the last pass (§5.5),
-// without rule 6's regularity branch.
+// without rule 6's regularity branch. Each flip is recorded in `changes`.
 class FlipPass {
  public:
   //! Built after the correspondences are set: it tests every face for being inverted once.
   FlipPass(HalfEdgeMesh& mesh, const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
-           InversionCheck& inversion, double flatness)
+           InversionCheck& inversion, double flatness, std::vector<TopologyChange>& changes)
       : mesh_(mesh), correspondence_(correspondence), normals_(normals), inversion_(inversion),
-        flatness_(flatness), valence_(mesh.valences()), may_be_inverted_(mesh.face_slots(), 0) {
+        flatness_(flatness), changes_(changes), valence_(mesh.valences()), may_be_inverted_(mesh.face_slots(), 0) {
     for (Index f = 0; f < mesh_.face_slots(); ++f) {
       if (!mesh_.face_live(f)) continue;
       const Index h = mesh_.face_halfedge(f);
@@ -95,8 +97,12 @@ class FlipPass {
     }
   }
 
-  //! The flipped edges as (x, y) before their flips, in the order made.
-  const std::vector<std::pair<Index, Index>>& flipped() const { return flipped_; }
+  //! After a length pass: its operations changed valences, and the faces they made are not inverted
+  //! (ALGORITHM.md 5.5.0), so their new slots need no test.
+  void refresh() {
+    valence_ = mesh_.valences();
+    may_be_inverted_.resize(mesh_.face_slots(), 0);
+  }
 
   void run(bool regularise, EnhanceResult& result) {
     regularise_ = regularise;
@@ -115,7 +121,7 @@ class FlipPass {
       may_be_inverted_[mesh_.face(h)] = 0;
       may_be_inverted_[mesh_.face(HalfEdgeMesh::twin(h))] = 0;
       mesh_.flip(HalfEdgeMesh::edge(h));
-      flipped_.emplace_back(x, y);
+      changes_.push_back({TopologyChange::Kind::kFlip, x, y, kInvalid, kInvalid, Vec3{}});
       --valence_[x];
       --valence_[y];
       ++valence_[o1];
@@ -227,12 +233,33 @@ class FlipPass {
   const std::vector<Vec3>& normals_;
   InversionCheck& inversion_;
   double flatness_;
+  std::vector<TopologyChange>& changes_;
   bool regularise_ = true;
   std::vector<Index> valence_;
   std::vector<Pair> order_;
-  std::vector<std::pair<Index, Index>> flipped_;
   std::vector<std::uint8_t> may_be_inverted_;  // by face slot
 };
+
+// Makes `changes` (in dense indices) on `mesh`; `live` maps dense indices to the mesh's and grows by the
+// vertex each split appends to both, in the same order.
+void make_changes(HalfEdgeMesh& mesh, std::vector<Index>& live, const std::vector<TopologyChange>& changes) {
+  const auto flip = [&](Index a, Index b) { mesh.flip(HalfEdgeMesh::edge(mesh.find_halfedge(live[a], live[b]))); };
+  for (const TopologyChange& change : changes) {
+    switch (change.kind) {
+      case TopologyChange::Kind::kFlip:
+        flip(change.a, change.b);
+        break;
+      case TopologyChange::Kind::kCollapse:
+        mesh.collapse(mesh.find_halfedge(live[change.a], live[change.b]));
+        if (change.c != kInvalid) flip(change.b, change.c);
+        break;
+      case TopologyChange::Kind::kSplit:
+        live.push_back(mesh.split_edge(mesh.find_halfedge(live[change.a], live[change.b]), change.position));
+        flip(change.c, change.d);
+        break;
+    }
+  }
+}
 
 }  // namespace
 
@@ -278,39 +305,62 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
   for (Index v = 0; v < slots; ++v) {
     if (mesh.vertex_live(v)) live.push_back(v);
   }
-  // movable: the dense indices of the vertices that are not fixed, ascending; crease[i] the slide
-  // domain's ends of movable[i] when it is a crease vertex, whose correspondence is its own input vertex.
-  std::vector<Index> movable;
-  std::vector<std::optional<CreaseEnds>> crease;
+  // The correspondences of the vertices that are not features come from where they are (§5.4).
   std::vector<VertexIndex> correspondence(live.size(), 0);
+  std::vector<std::uint8_t> dense_feature(live.size(), 0);
   for (Index i = 0; i < live.size(); ++i) {
+    dense_feature[i] = feature[live[i]] ? 1 : 0;
     if (feature[live[i]]) correspondence[i] = live[i];
-    if (fixed[live[i]]) continue;
-    movable.push_back(i);
-    crease.push_back(feature[live[i]] ? input_crease[live[i]] : std::nullopt);
   }
-  parallel_for(movable.size(), options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
+  parallel_for(live.size(), options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
-      if (!crease[i]) correspondence[movable[i]] = numeric::land_near(stars, dense.position(movable[i])).corner;
+      if (!feature[live[i]]) correspondence[i] = numeric::land_near(stars, dense.position(static_cast<Index>(i))).corner;
     }
   });
+  // movable: the dense indices of the live vertices that are not fixed, ascending; crease[i] the slide
+  // domain's ends of movable[i] when it is a crease vertex, whose correspondence is its own input vertex.
+  // Vertices a split adds are neither fixed nor crease vertices.
+  std::vector<Index> movable;
+  std::vector<std::optional<CreaseEnds>> crease;
+  const auto collect_movable = [&] {
+    movable.clear();
+    crease.clear();
+    for (Index v = 0; v < dense.vertex_slots(); ++v) {
+      if (!dense.vertex_live(v) || (v < live.size() && fixed[live[v]])) continue;
+      movable.push_back(v);
+      crease.push_back(dense_feature[v] ? input_crease[live[v]] : std::nullopt);
+    }
+  };
+  collect_movable();
 
   // Proposals come from the positions and correspondences at the start of the iteration (Jacobi), so
   // that they are computed in parallel before the acceptance pass, sequential in ascending index,
   // updates the mesh's positions in place: no proposal reads them after that.
-  std::vector<Vec3> proposed(movable.size());
-  std::vector<VertexIndex> proposed_correspondence(movable.size(), 0);
+  std::vector<Vec3> proposed;
+  std::vector<VertexIndex> proposed_correspondence;
   std::vector<Triangle> faces;
-  const std::size_t live_faces = dense.live_faces();
   InversionCheck inversion(input_surface);
   // The guard's first tests need the neighbourhoods of these correspondences, whose searches are
   // independent of each other.
   inversion.prepare(correspondence, [&](std::size_t n, const auto& body) {
     parallel_for(n, options.threads, kMinVerticesPerThread, body);
   });
-  FlipPass flip_pass(dense, correspondence, normals, inversion, options.flip_flatness);
+  // Every flip, collapse and split made on the dense copy, in order, to make on the mesh at the end.
+  std::vector<TopologyChange> changes;
+  FlipPass flip_pass(dense, correspondence, normals, inversion, options.flip_flatness, changes);
+  const LengthTargets targets = length_targets(input_surface.area(), dense.live_faces());
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
+    if (options.equalise_lengths) {
+      const std::size_t changes_before = changes.size();
+      LengthPass(dense, correspondence, dense_feature, stars, normals, inversion, targets, changes).run(result);
+      if (changes.size() != changes_before) {
+        collect_movable();
+        flip_pass.refresh();
+      }
+    }
     flip_pass.run(true, result);
+    proposed.resize(movable.size());
+    proposed_correspondence.resize(movable.size());
     parallel_for(movable.size(), options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
       std::vector<Index> ring;
       for (std::size_t i = begin; i < end; ++i) {
@@ -353,13 +403,15 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
     }
     ++result.iterations;
     if (options.on_progress) {
-      options.on_progress({Stage::enhance, result.iterations, static_cast<std::size_t>(options.iterations), live_faces});
+      options.on_progress(
+          {Stage::enhance, result.iterations, static_cast<std::size_t>(options.iterations), dense.live_faces()});
     }
   }
   flip_pass.run(false, result);
-  // The same flips in the same order give the mesh the dense copy's connectivity.
-  for (const auto& [x, y] : flip_pass.flipped()) mesh.flip(HalfEdgeMesh::edge(mesh.find_halfedge(live[x], live[y])));
-  for (const Index i : movable) mesh.set_position(live[i], dense.position(i));
+  make_changes(mesh, live, changes);
+  for (Index v = 0; v < dense.vertex_slots(); ++v) {
+    if (dense.vertex_live(v)) mesh.set_position(live[v], dense.position(v));
+  }
   return result;
 }
 

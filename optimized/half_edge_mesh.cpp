@@ -438,6 +438,31 @@ std::vector<Index> link_walk(const HalfEdgeMesh& mesh, Index link_start) {
 
 }  // namespace
 
+Index HalfEdgeMesh::split_edge(Index h, const Vec3& p) {
+  const Index x = tail(h);
+  const Index y = tip(h);
+  const Index c = opposite(h);
+  const Index d = opposite(twin(h));
+  // x's star with its two faces on (x, y) halved: a disk on x's link, so replace_star builds it.
+  const Index n = add_vertex(p);
+  std::vector<Triangle> star;
+  Index g = h;
+  do {
+    if (g == h) {
+      star.push_back({x, n, c});
+      star.push_back({n, y, c});
+    } else if (opposite(g) == y) {
+      star.push_back({y, n, d});
+      star.push_back({n, x, d});
+    } else {
+      star.push_back({x, tip(g), opposite(g)});
+    }
+    g = rotate(g);
+  } while (g != h);
+  replace_star(h, star);
+  return n;
+}
+
 bool HalfEdgeMesh::can_replace_star(Index link_start, std::span<const Triangle> triangles) const {
   if (link_start >= halfedge_slots() || !edge_live(edge(link_start)) || triangles.empty()) return false;
   const Index v = tail(link_start);

@@ -125,6 +125,11 @@ class HalfEdgeMesh {
   //! Precondition: can_split_vertex(first, last). O(m).
   Index split_vertex(Index first, Index last);
 
+  // ---- edge split ------------------------------------------------------------------------------------
+  //! Splits the edge of h (x -> y, faces (x, y, c) and (y, x, d)) at a new vertex n at p: the faces become
+  //! (x, n, c), (n, y, c), (y, n, d), (n, x, d). Returns n, appended. O(valence(x)).
+  Index split_edge(Index h, const Vec3& p);
+
   // ---- star replacement ------------------------------------------------------------------------------
   //! Whether replace_star(link_start, triangles) is legal, v = tail(link_start): the triangles form a disk
   //! (V - E + F = 1 over inner vertices and edges) whose boundary is the link of v walked from

@@ -1,0 +1,66 @@
+#pragma once
+//! Enhancement's length pass (ALGORITHM.md §5.5.0) on the optimized mesh: short edges collapsed, long ones
+//! split, each by a compound operation that keeps every valence in 5..7. The rules without a mesh are
+//! core/phases/length_rules.hpp's.
+
+#include <cstdint>
+#include <vector>
+
+#include "core/numeric/surface_stars.hpp"
+#include "core/phases/enhance.hpp"
+#include "core/phases/inversion_check.hpp"
+#include "core/phases/length_rules.hpp"
+#include "optimized/half_edge_mesh.hpp"
+
+namespace mesh567::optimized {
+
+//! A change of connectivity made on enhancement's working copy, recorded so that the same changes can be
+//! made on the caller's mesh (whose vertex numbering is the contract, §0.1).
+struct TopologyChange {
+  enum class Kind : std::uint8_t { kFlip, kCollapse, kSplit };
+  Kind kind = Kind::kFlip;
+  //! kFlip: the edge (a, b). kCollapse: a is removed into b. kSplit: the edge (a, b) is split.
+  Index a = kInvalid;
+  Index b = kInvalid;
+  //! kCollapse: the spoke (b, c) flipped after it, c = kInvalid for none. kSplit: the link edge (c, d) of
+  //! the new vertex flipped after it.
+  Index c = kInvalid;
+  Index d = kInvalid;
+  //! kCollapse: b's new position. kSplit: the new vertex's.
+  Vec3 position;
+};
+
+class LengthPass {
+ public:
+  //! `correspondence` and `feature` have one entry per vertex slot of `mesh` and grow with its splits.
+  LengthPass(HalfEdgeMesh& mesh, std::vector<VertexIndex>& correspondence, std::vector<std::uint8_t>& feature,
+             const numeric::SurfaceStars& stars, const std::vector<Vec3>& normals, InversionCheck& inversion,
+             const LengthTargets& targets, std::vector<TopologyChange>& changes);
+
+  //! One pass: the collapses, then the splits; counts them in `result`.
+  void run(EnhanceResult& result);
+
+ private:
+  struct Candidate {
+    double length;
+    Index x;
+    Index y;
+  };
+  //! The edges between two non-features that are short (`short_edges`) or long, in the pass's order.
+  std::vector<Candidate> candidates(bool short_edges) const;
+  double length(Index x, Index y) const;
+  bool try_collapse(Index h);
+  bool try_split(Index h);
+  PlacedVertex placed(Index v) const { return {mesh_.position(v), correspondence_[v]}; }
+
+  HalfEdgeMesh& mesh_;
+  std::vector<VertexIndex>& correspondence_;
+  std::vector<std::uint8_t>& feature_;
+  const numeric::SurfaceStars& stars_;
+  const std::vector<Vec3>& normals_;
+  InversionCheck& inversion_;
+  LengthTargets targets_;
+  std::vector<TopologyChange>& changes_;
+};
+
+}  // namespace mesh567::optimized
