@@ -36,6 +36,7 @@ struct RemeshArguments {
   std::optional<std::size_t> target_faces;
   bool no_decimate = false;
   bool no_enhance = false;
+  bool no_length_pass = false;
   std::optional<Stage> stop_after;
   InputArguments input_options;
   bool force = false;
@@ -108,6 +109,7 @@ void run_remesh(RemeshArguments args) {
   options.target_faces = args.target_faces;
   options.decimate = !args.no_decimate;
   options.enhance = !args.no_enhance;
+  options.equalise_lengths = !args.no_length_pass;
   options.stop_after = args.stop_after;
   if (!args.quiet) {
     options.on_stage = [&display, &options](const StageReport& stage) {
@@ -222,6 +224,9 @@ void add_remesh_command(CLI::App& app) {
   command->add_option("--iterations", args->options.iterations, "Enhancement iterations")
       ->transform(whole_number("iterations", "", 0, std::numeric_limits<int>::max()))
       ->capture_default_str();
+  command->add_flag("--no-length-pass", args->no_length_pass,
+                    "Skip enhancement's length pass (collapses of short and splits of long edges): decimation's "
+                    "vertices and face count are kept");
   command->add_option("--threads", args->options.threads,
                       "Threads for the parallel steps of --impl optimized (0: all cores); the output is the same")
       ->transform(whole_number("threads", " (0: all cores)"))

@@ -43,8 +43,11 @@ struct RemeshOptions {
   double rigidity = 0.15;
   //! Enhancement: Laplacian step as a fraction of the way to the neighbours' centroid.
   double smooth_speed = 0.5;
+  //! Enhancement: start each iteration with a length pass that collapses short edges and splits long ones,
+  //! keeping 5-6-7 (ALGORITHM.md 5.5.0); false keeps decimation's vertices and face count.
+  bool equalise_lengths = true;
   //! Enhancement: number of relax-and-project iterations.
-  int iterations = 10;
+  int iterations = 15;
   //! Threads for the steps of optimized::remesh that run in parallel (building the 1-to-9 subdivision,
   //! enhancement's proposals and first correspondences); 0 means std::thread::hardware_concurrency().
   //! The output does not depend on it. reference::remesh ignores it and runs on one thread.

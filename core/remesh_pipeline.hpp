@@ -79,6 +79,7 @@ RemeshResult run_remesh_pipeline(const TriangleSoup& input, const InputSurface& 
     enhancement.speed = options.smooth_speed;
     enhancement.flip_flatness = options.enhance_flip_flatness;
     enhancement.iterations = options.iterations;
+    enhancement.equalise_lengths = options.equalise_lengths;
     enhancement.threads = options.threads;
     enhancement.on_progress = options.on_progress;
     Phases::enhance(mesh, surface, enhancement);

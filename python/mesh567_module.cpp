@@ -102,6 +102,8 @@ RemeshOptions remesh_options(std::optional<std::size_t> target_faces, const py::
       result.rigidity = value.cast<double>();
     } else if (name == "smooth_speed") {
       result.smooth_speed = value.cast<double>();
+    } else if (name == "equalise_lengths") {
+      result.equalise_lengths = value.cast<bool>();
     } else if (name == "iterations") {
       result.iterations = value.cast<int>();
     } else if (name == "threads") {
@@ -184,7 +186,7 @@ PYBIND11_MODULE(mesh567, m) {
   m.def("remesh", &remesh, py::arg("V"), py::arg("F"), py::arg("target_faces") = py::none(),
         "remesh(V, F, target_faces=None, **options) -> (V, F, report)\n\n"
         "V: float64 (n, 3) positions; F: integer (m, 3) counter-clockwise triangles of a closed mesh.\n"
-        "options: decimate, enhance (bool), stop_after ('low', 'subdivide', 'high', 'decimate'), alpha,\n"
+        "options: decimate, enhance, equalise_lengths (bool), stop_after ('low', 'subdivide', 'high', 'decimate'), alpha,\n"
         "flip_flatness, enhance_flip_flatness, feature_slide, rigidity, smooth_speed (float), iterations,\n"
         "threads (int).\n"
         "report: input and output statistics (the keys of `mesh567 stats --json`), stages, stop_reason,\n"

@@ -16,7 +16,7 @@ struct EnhanceOptions {
   //! distance.
   double slide_speed = 0.25;
   //! Number of flip-then-relax iterations; one more flip pass follows the last (ALGORITHM.md 5.5).
-  int iterations = 10;
+  int iterations = 15;
   //! A flip needs the unit normals of its two faces, and of the two faces it makes against each of them,
   //! to have dot products >= this (ALGORITHM.md 5.5.1), so no edge along a sharp crease is flipped.
   double flip_flatness = 0.5;
