@@ -17,8 +17,10 @@
 #include "core/numeric/surface_stars.hpp"
 #include "core/phases/acceptance.hpp"
 #include "core/phases/inversion_check.hpp"
+#include "core/phases/length_rules.hpp"
 #include "core/phases/relaxation.hpp"
 #include "core/phases/valence_deviation.hpp"
+#include "reference/length_pass.hpp"
 
 namespace mesh567::reference {
 namespace {
@@ -228,7 +230,18 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
   std::vector<VertexIndex> ring;
   std::size_t live_faces = 0;
   for ([[maybe_unused]] const Mesh::FaceHandle f : mesh.faces()) ++live_faces;
+  const LengthTargets targets = length_targets(input_surface.area(), live_faces);
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
+    if (options.equalise_lengths) {
+      length_pass(mesh, input_surface, normals, inversion, targets, correspondence, live_faces, result);
+      // A split's new vertex is neither fixed nor a crease vertex; length_pass gave it its correspondence.
+      const std::size_t grown = mesh.n_vertices();
+      fixed.resize(grown, false);
+      crease.resize(grown);
+      start.resize(grown);
+      proposed.resize(grown);
+      proposed_correspondence.resize(grown, 0);
+    }
     flip_pass(mesh, correspondence, normals, inversion, options.flip_flatness, true, result);
     for (const VH v : mesh.vertices()) start[static_cast<std::size_t>(v.idx())] = to_vec3(mesh.point(v));
     for (const VH v : mesh.vertices()) {
