@@ -97,11 +97,17 @@ class FlipPass {
     }
   }
 
-  //! After a length pass: its operations changed valences, and the faces they made are not inverted
-  //! (ALGORITHM.md 5.5.0), so their new slots need no test.
-  void refresh() {
+  //! After a length pass: its operations changed valences, and its splits gave the faces around them
+  //! slots that another face had (`rebuilt`, live or since deleted). The faces the pass made are not
+  //! inverted (ALGORITHM.md 5.5.0), but a split keeps most faces of an endpoint's star as they were.
+  void refresh(const std::vector<Index>& rebuilt) {
     valence_ = mesh_.valences();
     may_be_inverted_.resize(mesh_.face_slots(), 0);
+    for (const Index f : rebuilt) {
+      if (!mesh_.face_live(f)) continue;
+      const Index h = mesh_.face_halfedge(f);
+      may_be_inverted_[f] = inverted(face(mesh_.tail(h), mesh_.tip(h), mesh_.opposite(h)));
+    }
   }
 
   void run(bool regularise, EnhanceResult& result) {
@@ -352,10 +358,11 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     if (options.equalise_lengths) {
       const std::size_t changes_before = changes.size();
-      LengthPass(dense, correspondence, dense_feature, stars, normals, inversion, targets, changes).run(result);
+      LengthPass length_pass(dense, correspondence, dense_feature, stars, normals, inversion, targets, changes);
+      length_pass.run(result);
       if (changes.size() != changes_before) {
         collect_movable();
-        flip_pass.refresh();
+        flip_pass.refresh(length_pass.rebuilt_faces());
       }
     }
     flip_pass.run(true, result);

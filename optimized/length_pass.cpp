@@ -249,10 +249,18 @@ bool LengthPass::try_split(Index h) {
     if (!best || *worst < best->worst) best = Best{*worst, e, s};
   }
   if (!best) return false;
-  mesh_.split_edge(h, midpoint.point);
+  const Index added = mesh_.split_edge(h, midpoint.point);
   correspondence_.push_back(midpoint.corner);
   feature_.push_back(0);
   mesh_.flip(HalfEdgeMesh::edge(mesh_.find_halfedge(best->e, best->s)));
+  for (const Index v : {x, added}) {
+    const Index first = mesh_.out(v);
+    Index g = first;
+    do {
+      rebuilt_faces_.push_back(mesh_.face(g));
+      g = mesh_.rotate(g);
+    } while (g != first);
+  }
   changes_.push_back({TopologyChange::Kind::kSplit, x, y, best->e, best->s, midpoint.point});
   return true;
 }

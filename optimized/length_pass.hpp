@@ -40,6 +40,11 @@ class LengthPass {
   //! One pass: the collapses, then the splits; counts them in `result`.
   void run(EnhanceResult& result);
 
+  //! The face slots a split gave to faces it kept as they were (HalfEdgeMesh::split_edge rebuilds an
+  //! endpoint's star and reuses its slots) or made: the faces around its endpoint x and its new vertex.
+  //! A collapse keeps every slot of a face it keeps.
+  const std::vector<Index>& rebuilt_faces() const { return rebuilt_faces_; }
+
  private:
   struct Candidate {
     double length;
@@ -61,6 +66,7 @@ class LengthPass {
   InversionCheck& inversion_;
   LengthTargets targets_;
   std::vector<TopologyChange>& changes_;
+  std::vector<Index> rebuilt_faces_;
 };
 
 }  // namespace mesh567::optimized
