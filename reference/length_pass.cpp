@@ -58,7 +58,7 @@ class LengthPass {
         correspondence_(correspondence), live_faces_(live_faces), result_(result) {}
 
   void run() {
-    std::vector<Edge> short_edges = edges_where([&](double length) { return length < targets_.shortest; });
+    std::vector<Edge> short_edges = edges_where([&](double l) { return l < targets_.shortest; });
     std::sort(short_edges.begin(), short_edges.end(), [](const Edge& a, const Edge& b) {
       return std::tie(a.length, a.x, a.y) < std::tie(b.length, b.x, b.y);
     });
@@ -67,7 +67,7 @@ class LengthPass {
       if (live_faces_ < targets_.min_faces + 2) break;
       if (is_edge(edge.x, edge.y) && length(edge.x, edge.y) < targets_.shortest) collapse(edge.x, edge.y);
     }
-    std::vector<Edge> long_edges = edges_where([&](double length) { return length > targets_.longest; });
+    std::vector<Edge> long_edges = edges_where([&](double l) { return l > targets_.longest; });
     std::sort(long_edges.begin(), long_edges.end(), [](const Edge& a, const Edge& b) {
       if (a.length != b.length) return a.length > b.length;
       return std::tie(a.x, a.y) < std::tie(b.x, b.y);
@@ -162,7 +162,9 @@ class LengthPass {
     const std::vector<VertexIndex> around_x = neighbours(x);
     const std::vector<VertexIndex> around_y = neighbours(y);
     std::size_t common = 0;
-    for (const VertexIndex w : around_y) common += static_cast<std::size_t>(std::count(around_x.begin(), around_x.end(), w));
+    for (const VertexIndex w : around_y) {
+      common += static_cast<std::size_t>(std::count(around_x.begin(), around_x.end(), w));
+    }
     if (common != 2) return;
     std::vector<VertexIndex> ring = around_x;
     ring.insert(ring.end(), around_y.begin(), around_y.end());
@@ -231,7 +233,9 @@ class LengthPass {
     mesh_.collapse(mesh_.find_halfedge(handle(x), handle(y)));
     mesh_.set_point(handle(y), to_point(best->placement.position));
     correspondence_[y] = best->placement.correspondence;
-    if (best->variant->spoke) mesh_.flip(mesh_.edge_handle(mesh_.find_halfedge(handle(y), handle(*best->variant->spoke))));
+    if (best->variant->spoke) {
+      mesh_.flip(mesh_.edge_handle(mesh_.find_halfedge(handle(y), handle(*best->variant->spoke))));
+    }
     live_faces_ -= 2;
     ++result_.collapses;
   }
@@ -257,7 +261,10 @@ class LengthPass {
       double worst;
     };
     std::optional<Choice> best;
-    for (const auto& [e, s] : std::array<std::pair<VertexIndex, VertexIndex>, 4>{{{x, c}, {y, c}, {x, d}, {y, d}}}) {
+    for (const auto& link_edge : std::array<std::pair<VertexIndex, VertexIndex>, 4>{{{x, c}, {y, c}, {x, d}, {y, d}}}) {
+      // Named copies: clang 14 cannot capture structured bindings.
+      const VertexIndex e = link_edge.first;
+      const VertexIndex s = link_edge.second;
       const VertexIndex t = s == c ? d : c;
       const std::size_t k = static_cast<std::size_t>(std::distance(
           split_faces.begin(), std::find_if(split_faces.begin(), split_faces.end(), [&](const Triangle& f) {
