@@ -82,6 +82,21 @@ def test_flip_flatness_alone_bounds_both_phases_as_on_the_command_line(tmp_path)
         assert ours.read_bytes() == theirs.read_bytes(), keywords
 
 
+def test_equalise_lengths_off_is_no_length_pass_on_the_command_line(tmp_path):
+    V, F = mesh567.read(SAMPLE)
+    V2, F2, _ = mesh567.remesh(V, F, equalise_lengths=False)
+    ours = tmp_path / "python.off"
+    mesh567.write(str(ours), V2, F2)
+    theirs = tmp_path / "cli.off"
+    assert cli("remesh", "-q", SAMPLE, "-o", str(theirs), "--no-length-pass").returncode == 0
+    assert ours.read_bytes() == theirs.read_bytes()
+    # Without the pass enhancement keeps decimation's vertices; with it, it collapses and splits some.
+    _, _, with_pass = mesh567.remesh(V, F)
+    _, _, without = mesh567.remesh(V, F, equalise_lengths=False)
+    assert without["output"]["vertices"] == without["stages"][-2]["vertices"]
+    assert with_pass["output"]["vertices"] != with_pass["stages"][-2]["vertices"]
+
+
 def test_bad_meshes_raise_value_error_with_the_command_lines_message(tmp_path):
     path = tmp_path / "open.off"
     mesh567.write(str(path), OPEN_V, OPEN_F)
