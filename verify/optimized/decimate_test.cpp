@@ -7,7 +7,8 @@
 // mode (every cached cost against a fresh evaluation after every operation) passes; the result stays
 // a valid 5-6-7 mesh of the same Euler characteristic; enhancement then moves every vertex to the
 // same bits, with the same guard decisions, crease vertices sliding (generated meshes, boxes whose edge
-// vertices are all crease vertices, and CGAL's CAD meshes anchor, joint and u).
+// vertices are all crease vertices, and CGAL's CAD meshes anchor, joint and u), the length pass's
+// collapses and splits (on by default and in half the generated options) the same on both sides.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
@@ -198,6 +199,7 @@ EnhanceOptions random_enhance_options() {
   options.speed = *rc::gen::element(0.1, 0.3, 0.5, 1.0);
   options.slide_speed = *rc::gen::element(0.25, 0.1, 0.5, 1.0);
   options.flip_flatness = *rc::gen::element(0.5, 0.9, 0.99);
+  options.equalise_lengths = *rc::gen::arbitrary<bool>();
   return options;
 }
 
@@ -210,6 +212,8 @@ RC_GTEST_PROP(OptimizedEnhancement, MatchesReference, ()) {
   RC_CLASSIFY(enhanced.report.flips > 0, "some edge flipped");
   RC_CLASSIFY(enhanced.report.repair_flips > 0, "some inverted face flipped away");
   RC_CLASSIFY(enhanced.slid > 0, "crease vertices slid");
+  RC_CLASSIFY(enhanced.report.collapses > 0, "some short edge collapsed");
+  RC_CLASSIFY(enhanced.report.splits > 0, "some long edge split");
 }
 
 // Boxes: every edge vertex is a crease vertex (ALGORITHM.md 5.2), every corner a fixed feature.
@@ -219,16 +223,19 @@ RC_GTEST_PROP(OptimizedEnhancement, MatchesReferenceOnSharpBoxes, ()) {
   Enhanced enhanced;
   RC_ASSERT(compare_enhancement(s, random_enhance_options(), &enhanced) == "");
   RC_CLASSIFY(enhanced.slid > 0, "crease vertices slid");
+  RC_CLASSIFY(enhanced.report.collapses > 0, "some short edge collapsed");
+  RC_CLASSIFY(enhanced.report.splits > 0, "some long edge split");
 }
 
 // verify/support/folded_quad: the one fold only a repair flip takes out, on both sides with no vertex
-// moving (speed 0).
+// moving (speed 0, no length pass).
 TEST(OptimizedEnhancement, RepairFlipMatchesReference) {
   const verify::FoldedQuad folded = verify::folded_quad();
   EnhanceOptions still;
   still.speed = 0.0;
   still.slide_speed = 0.0;
   still.iterations = 2;
+  still.equalise_lengths = false;
   const InputSurface surface(folded.input, -1.5);
   reference::Mesh ref = reference::to_openmesh(folded.mesh);
   HalfEdgeMesh opt = HalfEdgeMesh::from_soup(folded.mesh);
@@ -261,7 +268,8 @@ TEST(OptimizedEnhancement, MatchesReferenceOnCadMeshes) {
     EXPECT_GT(enhanced.slid, enhanced.report.sliding_vertices / 4);
     std::cout << name << ": " << enhanced.slid << " of " << enhanced.report.sliding_vertices
               << " crease vertices slid, " << enhanced.report.fixed_vertices << " fixed, "
-              << enhanced.report.repair_flips << " repair flips\n";
+              << enhanced.report.repair_flips << " repair flips, " << enhanced.report.collapses << " collapses, "
+              << enhanced.report.splits << " splits\n";
   }
   if (tried == 0) GTEST_SKIP() << "MESH567_REAL_MESH_DIR not set or without anchor, joint, u";
 }

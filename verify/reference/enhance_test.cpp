@@ -1,18 +1,21 @@
-// Geometry enhancement: only flips change the connectivity, and they keep the vertex set, the face
-// count, the genus and every valence in 5..7; fixed feature vertices stay where they are and crease
-// vertices on their two input crease edges (known answers on a box with unequally spaced edge vertices,
-// properties on generated meshes and random boxes), afterwards every
-// vertex lies on the input surface (checked by brute force over all input triangles), the guard keeps
-// every face from collapsing, and no flip pass or iteration adds a face reversed against the input's
-// normals. The pipeline properties run the whole reference pipeline (conversion, pinned decimation,
-// enhancement) and recompute every flip pass and iteration from the formulas of ALGORITHM.md 5.4-5.5,
-// bit for bit.
+// Geometry enhancement: flips change the connectivity and keep the vertex set and the face count;
+// the length pass's collapses and splits change both, by one vertex and two faces each, within the
+// face band; all keep the genus and every valence in 5..7. Fixed feature vertices stay where they are
+// and crease vertices on their two input crease edges (known answers on a box with unequally spaced edge
+// vertices, properties on generated meshes and random boxes), afterwards every vertex lies on the input
+// surface (checked by brute force over all input triangles), the guard keeps every face from collapsing,
+// and no flip pass or iteration adds a face reversed against the input's normals. The pipeline
+// properties run the whole reference pipeline (conversion, pinned decimation, enhancement); without the
+// length pass they recompute every flip pass and iteration from the formulas of ALGORITHM.md 5.4-5.5,
+// bit for bit, and with it they check the promises of 5.6 after every number of iterations. On a
+// decimated mesh the length pass makes the edge lengths measurably more even.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <iterator>
 #include <limits>
@@ -25,6 +28,7 @@
 
 #include "core/crease_vertices.hpp"
 #include "core/feature_vertices.hpp"
+#include "core/io/read_mesh.hpp"
 #include "core/metrics/triangle_bvh.hpp"
 #include "core/numeric/closest_point.hpp"
 #include "core/numeric/face_geometry.hpp"
@@ -36,6 +40,7 @@
 #include "verify/support/closed_mesh_generators.hpp"
 #include "verify/support/folded_quad.hpp"
 #include "verify/support/inverted_faces.hpp"
+#include "verify/support/mesh_invariants.hpp"
 #include "verify/support/sharp_box.hpp"
 #include "verify/support/surface_distance.hpp"
 
@@ -116,44 +121,104 @@ bool on_slide_domain(const Vec3& p, const TriangleSoup& input, VertexIndex v, co
          distance_to_segment(p, c, input.positions[ends[1]]) <= tolerance;
 }
 
+//! A mesh as enhancement's promises are stated over it: the soup, whose vertex k is mesh vertex handle[k]
+//! (to_soup lists the live vertices in ascending handle order), and the vertex slots, deleted ones
+//! included, so that a vertex made later can be seen to be appended (ALGORITHM.md 0.1).
+struct MeshState {
+  TriangleSoup soup;
+  std::vector<VertexIndex> handle;
+  std::size_t slots = 0;
+};
+
+MeshState state_of(const Mesh& mesh) {
+  MeshState state{to_soup(mesh), {}, mesh.n_vertices()};
+  for (const auto v : mesh.vertices()) state.handle.push_back(static_cast<VertexIndex>(v.idx()));
+  return state;
+}
+
 //! Everything enhancement promises about positions and connectivity (ALGORITHM.md 5.6), for a mesh whose
-//! vertex i < input size was input vertex i: vertices and face count are kept, the face list changes only
-//! when something flipped, a 5-6-7 mesh stays 5-6-7, fixed features are unmoved, crease vertices are on
-//! their slide domains, and every other vertex lies on the input surface unless the guard refused all its
-//! moves, which leaves it bitwise where it was.
-//! (validate() of `after` is checked by the callers: with the same V and F, a closed manifold keeps its
-//! Euler characteristic.) Returns how many vertices were left off the surface.
-std::size_t check_enhanced(const TriangleSoup& before, const TriangleSoup& after, const TriangleSoup& input,
-                           const std::vector<Mesh::VertexHandle>& live, const std::vector<bool>& feature,
-                           const Creases& crease, const EnhanceResult& result) {
-  RC_ASSERT(after.positions.size() == before.positions.size());
-  RC_ASSERT(after.triangles.size() == before.triangles.size());
-  if (result.flips == 0) RC_ASSERT(after.triangles == before.triangles);
-  if (is_567(before)) RC_ASSERT(is_567(after));
+//! vertex handle i < input size was input vertex i (`feature` and `crease` are indexed by it): the vertex
+//! set changes only by the splits' appended vertices and the collapses' removed ones, each changing the
+//! face count by two, so the Euler characteristic is kept and the face count stays within the band of
+//! 5.5.0 around the count at the start; the face list changes only when something flipped, split or
+//! collapsed; a 5-6-7 mesh stays 5-6-7; every feature vertex stays, the fixed ones unmoved and the crease
+//! ones on their slide domains; a face that is degenerate afterwards was there, degenerate, before (every
+//! face a move, a flip or a length-pass operation touches is tested not to be); and every other vertex
+//! lies on the input surface unless the guard refused all its moves, which leaves it where it was or,
+//! after a collapse placed it at the removed vertex's position, where that one was.
+//! (validate() of `after` is checked by the callers.) Returns how many vertices were left off the surface.
+std::size_t check_enhanced(const MeshState& before, const MeshState& after, const TriangleSoup& input,
+                           const std::vector<bool>& feature, const Creases& crease, const EnhanceResult& result) {
+  std::map<VertexIndex, std::size_t> was;  // handle -> soup vertex before
+  for (std::size_t k = 0; k < before.handle.size(); ++k) was[before.handle[k]] = k;
+  const std::set<VertexIndex> is(after.handle.begin(), after.handle.end());
+  std::size_t added = 0;
+  for (const VertexIndex h : after.handle) {
+    if (was.contains(h)) continue;
+    RC_ASSERT(h >= before.slots);
+    RC_ASSERT(h < before.slots + result.splits);
+    ++added;
+  }
+  std::vector<Vec3> removed_at;  // where the vertices that were removed were before
+  for (std::size_t k = 0; k < before.handle.size(); ++k) {
+    if (!is.contains(before.handle[k])) removed_at.push_back(before.soup.positions[k]);
+  }
+  // A vertex made by one split and removed by a later collapse counts in both, so the vertices seen
+  // added and removed are at most the splits and collapses, and differ by as much.
+  RC_ASSERT(added <= result.splits);
+  RC_ASSERT(removed_at.size() <= result.collapses);
+  RC_ASSERT(added + result.collapses == removed_at.size() + result.splits);
+  const std::size_t faces = before.soup.triangles.size();
+  RC_ASSERT(after.soup.triangles.size() + 2 * removed_at.size() == faces + 2 * added);
+  RC_ASSERT(after.soup.triangles.size() >= static_cast<std::size_t>(std::floor(0.99 * static_cast<double>(faces))));
+  RC_ASSERT(after.soup.triangles.size() <= static_cast<std::size_t>(std::floor(1.04 * static_cast<double>(faces))));
+  RC_ASSERT(verify::euler_characteristic(after.soup) == verify::euler_characteristic(before.soup));
+  if (result.flips == 0 && result.collapses == 0 && result.splits == 0) {
+    RC_ASSERT(after.soup.triangles == before.soup.triangles);
+  }
+  if (is_567(before.soup)) RC_ASSERT(is_567(after.soup));
+
+  for (const VertexIndex h : before.handle) {
+    if (h < feature.size() && feature[h]) RC_ASSERT(is.contains(h));
+  }
+  // Soup vertex order follows the handles, so a face's smallest soup index is its smallest handle and
+  // a face in handles keeps its canonical rotation.
+  const auto in_handles = [](const MeshState& state, const Triangle& t) {
+    return Triangle{state.handle[t[0]], state.handle[t[1]], state.handle[t[2]]};
+  };
+  std::map<Triangle, bool> degenerate_before;
+  for (const Triangle& t : before.soup.triangles) {
+    const std::vector<Vec3>& p = before.soup.positions;
+    degenerate_before[in_handles(before, t)] = numeric::is_degenerate(p[t[0]], p[t[1]], p[t[2]]);
+  }
+  for (const Triangle& t : after.soup.triangles) {
+    const std::vector<Vec3>& p = after.soup.positions;
+    if (!numeric::is_degenerate(p[t[0]], p[t[1]], p[t[2]])) continue;
+    const auto it = degenerate_before.find(in_handles(after, t));
+    RC_ASSERT(it != degenerate_before.end());
+    RC_ASSERT(it->second);
+  }
+
   const double tolerance = 1e-9 * bounding_box_diagonal(input);
   std::size_t off_surface = 0;
-  for (std::size_t k = 0; k < after.positions.size(); ++k) {
-    const std::size_t original = static_cast<std::size_t>(live[k].idx());
-    if (original < feature.size() && feature[original]) {
-      if (crease[original]) {
-        RC_ASSERT(on_slide_domain(after.positions[k], input, static_cast<VertexIndex>(original), *crease[original],
-                                  tolerance));
+  for (std::size_t k = 0; k < after.soup.positions.size(); ++k) {
+    const VertexIndex h = after.handle[k];
+    const Vec3& p = after.soup.positions[k];
+    if (h < feature.size() && feature[h]) {
+      if (crease[h]) {
+        RC_ASSERT(on_slide_domain(p, input, h, *crease[h], tolerance));
       } else {
-        RC_ASSERT(after.positions[k] == input.positions[original]);
+        RC_ASSERT(p == input.positions[h]);
       }
     }
-    if (distance_to_surface(after.positions[k], input) <= tolerance) continue;
+    if (distance_to_surface(p, input) <= tolerance) continue;
     RC_ASSERT(result.rejected_moves >= result.iterations);
-    RC_ASSERT(after.positions[k] == before.positions[k]);
+    RC_ASSERT(was.contains(h));
+    RC_ASSERT(p == before.soup.positions[was.at(h)] ||
+              std::find(removed_at.begin(), removed_at.end(), p) != removed_at.end());
     ++off_surface;
   }
   return off_surface;
-}
-
-std::vector<Mesh::VertexHandle> live_vertices(const Mesh& mesh) {
-  std::vector<Mesh::VertexHandle> live;
-  for (const auto v : mesh.vertices()) live.push_back(v);
-  return live;
 }
 
 TEST(FeatureVertices, TetrahedronCornersAreFeaturesBelowOneThirdOnly) {
@@ -182,7 +247,7 @@ RC_GTEST_PROP(Enhance, JitteredMeshReturnsOntoTheSurface, ()) {
     // Braces: their three draws happen in order, whichever compiler (a call's arguments have no order).
     mesh.set_point(v, mesh.point(v) + Mesh::Point{offset(rng), offset(rng), offset(rng)});
   }
-  const TriangleSoup before = to_soup(mesh);
+  const MeshState before = state_of(mesh);
   EnhanceOptions options;
   options.iterations = *rc::gen::inRange(1, 12);
   const EnhanceResult result = enhance(mesh, InputSurface(input, rigidity), options);
@@ -193,9 +258,12 @@ RC_GTEST_PROP(Enhance, JitteredMeshReturnsOntoTheSurface, ()) {
   RC_ASSERT(result.fixed_vertices + result.sliding_vertices ==
             static_cast<std::size_t>(std::count(feature.begin(), feature.end(), true)));
   RC_ASSERT(result.sliding_vertices == sliding);
-  const std::size_t off_surface =
-      check_enhanced(before, to_soup(mesh), input, live_vertices(mesh), feature, crease, result);
+  const MeshState after = state_of(mesh);
+  if (validate(before.soup).valid) RC_ASSERT(validate(after.soup).valid);
+  const std::size_t off_surface = check_enhanced(before, after, input, feature, crease, result);
   RC_CLASSIFY(off_surface > 0, "guard kept a vertex off the surface");
+  RC_CLASSIFY(result.collapses > 0, "collapsed a short edge");
+  RC_CLASSIFY(result.splits > 0, "split a long edge");
 }
 
 //! ALGORITHM.md 5.4-5.5 recomputed on the soup, with neither OpenMesh nor the search grid nor the core
@@ -544,8 +612,108 @@ void check_single_moves(const std::vector<Vec3>& from, const std::vector<Vec3>& 
   }
 }
 
-//! The whole reference pipeline on `input`, then everything 5.6 promises about the enhanced mesh, and the
-//! same result from enhance_by_the_formulas. Returns the enhancement's result for classification.
+//! The features of a pipeline mesh and the input they came from, which both checks below need.
+struct PipelineStart {
+  const TriangleSoup& input;
+  const InputSurface& surface;
+  const std::vector<bool>& feature;  // per input vertex, so per handle below the input's vertex count
+  const Creases& crease;
+  const Mesh& decimated;
+  const MeshState& before;
+};
+
+//! Enhancement without the length pass: everything 5.6 promises about the enhanced mesh, and the same
+//! result, bit for bit, from enhance_by_the_formulas (which knows no length pass: with it off the
+//! vertex set and the face count never change, and enhancement is what it was before 5.5.0).
+void check_without_length_pass(const PipelineStart& start) {
+  const TriangleSoup& input = start.input;
+  const TriangleSoup& before = start.before.soup;
+  EnhanceOptions options;
+  options.equalise_lengths = false;
+  Mesh mesh = start.decimated;
+  const EnhanceResult result = enhance(mesh, start.surface, options);
+  const MeshState after = state_of(mesh);
+  RC_ASSERT(result.collapses == 0U);
+  RC_ASSERT(result.splits == 0U);
+  RC_ASSERT(after.handle == start.before.handle);
+  RC_ASSERT(validate(after.soup).valid);
+  RC_ASSERT(check_enhanced(start.before, after, input, start.feature, start.crease, result) == 0U);
+
+  const std::vector<VertexIndex>& input_index = start.before.handle;
+  std::vector<bool> fixed(input_index.size());
+  Creases crease(input_index.size());
+  for (std::size_t k = 0; k < input_index.size(); ++k) {
+    if (input_index[k] >= start.feature.size() || !start.feature[input_index[k]]) continue;
+    crease[k] = start.crease[input_index[k]];
+    fixed[k] = !crease[k];
+  }
+  const Recomputed recomputed = enhance_by_the_formulas(before, fixed, crease, input, input_index, options);
+  RC_ASSERT(recomputed.positions == after.soup.positions);
+  RC_ASSERT(recomputed.triangles == after.soup.triangles);
+  RC_ASSERT(recomputed.rejected_moves == result.rejected_moves);
+  RC_ASSERT(recomputed.flips == result.flips);
+  RC_ASSERT(recomputed.repair_flips == result.repair_flips);
+  RC_CLASSIFY(recomputed.regularity_only_flips > 0, "flipped for regular valences only");
+  RC_CLASSIFY(recomputed.repair_flips > 0, "flipped an inverted face away");
+
+  // A run of k iterations has the positions of the first k iterations of a longer one (flips move
+  // nothing); the moves of iteration k ran on the faces after its flip pass.
+  TriangleSoup previous = before;
+  for (int k = 1; k <= options.iterations; ++k) {
+    Mesh prefix = start.decimated;
+    EnhanceOptions shorter = options;
+    shorter.iterations = k;
+    enhance(prefix, start.surface, shorter);
+    const TriangleSoup current = to_soup(prefix);
+    check_single_moves(previous.positions, current.positions, recomputed.moved_on[static_cast<std::size_t>(k - 1)]);
+    previous = current;
+  }
+  RC_ASSERT(previous == after.soup);
+  // 5.6: no flip pass and no iteration adds a reversed face.
+  RC_ASSERT(std::is_sorted(recomputed.reversed.rbegin(), recomputed.reversed.rend()));
+  RC_CLASSIFY(recomputed.reversed.back() < recomputed.reversed.front(), "reversed faces repaired");
+  // 5.6: nor an inverted face (5.4), counted per flip pass and iteration, and on the meshes themselves by
+  // a scan over every input triangle, as the quality metric defines it.
+  RC_ASSERT(std::is_sorted(recomputed.inverted.rbegin(), recomputed.inverted.rend()));
+  RC_ASSERT(verify::inverted_faces_by_brute_force(after.soup, input) <= verify::inverted_faces_by_brute_force(before, input));
+  RC_CLASSIFY(recomputed.refused_as_inverted > 0, "refused only because a face would invert");
+  RC_CLASSIFY(recomputed.inverted.back() < recomputed.inverted.front(), "inverted faces repaired");
+}
+
+//! Enhancement with the default options, length pass on: the promises of 5.6 after every number of
+//! iterations up to the default. Iteration k of a longer run is the last iteration of a run of k (only
+//! the final flip pass follows it there), so this shows that each length pass keeps them, and the
+//! band stays the one of the faces at the start (F0 is counted once per enhancement). Returns the
+//! default run's result.
+EnhanceResult check_with_length_pass(const PipelineStart& start) {
+  const std::size_t inverted_before = verify::inverted_faces_by_brute_force(start.before.soup, start.input);
+  EnhanceResult result;
+  std::size_t collapses = 0;
+  std::size_t splits = 0;
+  for (int k = 1; k <= EnhanceOptions{}.iterations; ++k) {
+    Mesh mesh = start.decimated;
+    EnhanceOptions options;
+    options.iterations = k;
+    result = enhance(mesh, start.surface, options);
+    const MeshState after = state_of(mesh);
+    RC_ASSERT(validate(after.soup).valid);
+    RC_ASSERT(check_enhanced(start.before, after, start.input, start.feature, start.crease, result) == 0U);
+    // 5.6: inverted faces are a function of positions and connectivity, and no operation adds one.
+    RC_ASSERT(verify::inverted_faces_by_brute_force(after.soup, start.input) <= inverted_before);
+    // The first k iterations of this run are those of the run of k + 1.
+    RC_ASSERT(result.collapses >= collapses);
+    RC_ASSERT(result.splits >= splits);
+    collapses = result.collapses;
+    splits = result.splits;
+  }
+  RC_CLASSIFY(result.collapses > 0, "collapsed a short edge");
+  RC_CLASSIFY(result.splits > 0, "split a long edge");
+  return result;
+}
+
+//! The whole reference pipeline on `input` (conversion, decimation with the features pinned), then
+//! enhancement without and with the length pass. Returns the default enhancement's result for
+//! classification.
 EnhanceResult check_pipeline(const TriangleSoup& input) {
   const std::vector<bool> feature = feature_vertices(input, 0.15);
   const Creases input_crease = creases_by_brute_force(input, 0.15);
@@ -557,63 +725,14 @@ EnhanceResult check_pipeline(const TriangleSoup& input) {
   const InputSurface surface(input, 0.15);
   decimate_options.surface = &surface;
   decimate(mesh, decimate_options);
-  const TriangleSoup before = to_soup(mesh);
-  RC_ASSERT(validate(before).valid);
+  const MeshState before = state_of(mesh);
+  RC_ASSERT(validate(before.soup).valid);
   // Conversion and decimation leave every vertex on the input (ALGORITHM.md 3.4, 4.3), so that the
   // guard's refusals below never strand one off it.
-  RC_ASSERT(verify::positions_off_surface(before, input).empty());
-  const std::vector<Mesh::VertexHandle> live = live_vertices(mesh);
-  const Mesh decimated = mesh;
-  const EnhanceResult result = enhance(mesh, surface, {});
-  const TriangleSoup after = to_soup(mesh);
-
-  RC_ASSERT(validate(after).valid);
-  RC_ASSERT(check_enhanced(before, after, input, live, feature, input_crease, result) == 0U);
-  // to_soup starts every face at its smallest vertex, so these are the canonical corners of 0.3.
-  for (const Triangle& t : after.triangles) {
-    if (numeric::is_degenerate(before.positions[t[0]], before.positions[t[1]], before.positions[t[2]])) continue;
-    RC_ASSERT(!numeric::is_degenerate(after.positions[t[0]], after.positions[t[1]], after.positions[t[2]]));
-  }
-  std::vector<bool> fixed(live.size());
-  Creases crease(live.size());
-  std::vector<VertexIndex> input_index(live.size());
-  for (std::size_t k = 0; k < live.size(); ++k) {
-    input_index[k] = static_cast<VertexIndex>(live[k].idx());
-    if (input_index[k] >= feature.size() || !feature[input_index[k]]) continue;
-    crease[k] = input_crease[input_index[k]];
-    fixed[k] = !crease[k];
-  }
-  const Recomputed recomputed = enhance_by_the_formulas(before, fixed, crease, input, input_index, {});
-  RC_ASSERT(recomputed.positions == after.positions);
-  RC_ASSERT(recomputed.triangles == after.triangles);
-  RC_ASSERT(recomputed.rejected_moves == result.rejected_moves);
-  RC_ASSERT(recomputed.flips == result.flips);
-  RC_ASSERT(recomputed.repair_flips == result.repair_flips);
-  RC_CLASSIFY(recomputed.regularity_only_flips > 0, "flipped for regular valences only");
-  RC_CLASSIFY(recomputed.repair_flips > 0, "flipped an inverted face away");
-
-  // A run of k iterations has the positions of the first k iterations of a longer one (flips move
-  // nothing); the moves of iteration k ran on the faces after its flip pass.
-  TriangleSoup previous = before;
-  for (int k = 1; k <= EnhanceOptions{}.iterations; ++k) {
-    Mesh prefix = decimated;
-    EnhanceOptions options;
-    options.iterations = k;
-    enhance(prefix, surface, options);
-    const TriangleSoup current = to_soup(prefix);
-    check_single_moves(previous.positions, current.positions, recomputed.moved_on[static_cast<std::size_t>(k - 1)]);
-    previous = current;
-  }
-  RC_ASSERT(previous == after);
-  // 5.6: no flip pass and no iteration adds a reversed face.
-  RC_ASSERT(std::is_sorted(recomputed.reversed.rbegin(), recomputed.reversed.rend()));
-  RC_CLASSIFY(recomputed.reversed.back() < recomputed.reversed.front(), "reversed faces repaired");
-  // 5.6: nor an inverted face (5.4), counted per flip pass and iteration, and on the meshes themselves by
-  // a scan over every input triangle, as the quality metric defines it.
-  RC_ASSERT(std::is_sorted(recomputed.inverted.rbegin(), recomputed.inverted.rend()));
-  RC_ASSERT(verify::inverted_faces_by_brute_force(after, input) <= verify::inverted_faces_by_brute_force(before, input));
-  RC_CLASSIFY(recomputed.refused_as_inverted > 0, "refused only because a face would invert");
-  RC_CLASSIFY(recomputed.inverted.back() < recomputed.inverted.front(), "inverted faces repaired");
+  RC_ASSERT(verify::positions_off_surface(before.soup, input).empty());
+  const PipelineStart start{input, surface, feature, input_crease, mesh, before};
+  check_without_length_pass(start);
+  const EnhanceResult result = check_with_length_pass(start);
   RC_CLASSIFY(result.sliding_vertices > 0, "crease vertices slide");
   return result;
 }
@@ -781,7 +900,8 @@ TEST(Enhance, RepairsFacesFoldedIntoTheSurface) {
 }
 
 // The fold's two faces point more than 90 degrees apart, so rule 4 refuses to flip their edge and only
-// the repair flip may; with speed 0 no vertex moves, so nothing else can take the fold out.
+// the repair flip may; with speed 0 and no length pass (whose collapses move vertices) no vertex moves,
+// so nothing else can take the fold out.
 TEST(Enhance, RepairFlipTakesOutAFoldThatTheShapeRulesRefuse) {
   const verify::FoldedQuad folded = verify::folded_quad();
   ASSERT_TRUE(validate(folded.input).valid);
@@ -802,6 +922,7 @@ TEST(Enhance, RepairFlipTakesOutAFoldThatTheShapeRulesRefuse) {
   still.speed = 0.0;
   still.slide_speed = 0.0;
   still.iterations = 1;
+  still.equalise_lengths = false;
 
   Mesh mesh = to_openmesh(folded.mesh);
   const EnhanceResult result = enhance(mesh, InputSurface(folded.input, -1.5), still);
@@ -985,6 +1106,7 @@ TEST(Enhance, CreaseVertexMovesTowardEqualSpacingAlongItsEdgeAndCornersStay) {
 RC_GTEST_PROP(Enhance, CreaseVerticesOfABoxStayOnTheirEdges, ()) {
   // Enhancement alone over the box itself, at any speeds: the corners stay, every edge vertex keeps the
   // two coordinates of its edge bit for bit and stays between its crease ends, and the faces stay valid.
+  // The length pass may collapse and split the sides' inner vertices, so vertices are found by handle.
   const TriangleSoup box = *verify::sharp_box();
   const Creases crease = crease_vertices(box, 0.15);
   EnhanceOptions options;
@@ -992,20 +1114,24 @@ RC_GTEST_PROP(Enhance, CreaseVerticesOfABoxStayOnTheirEdges, ()) {
   options.speed = *rc::gen::element(0.1, 0.5, 1.0);
   options.slide_speed = *rc::gen::element(0.1, 0.25, 0.5, 1.0);
   Mesh mesh = to_openmesh(box);
+  const MeshState before = state_of(mesh);
   const EnhanceResult result = enhance(mesh, InputSurface(box, 0.15), options);
-  const TriangleSoup after = to_soup(mesh);
-  RC_ASSERT(validate(after).valid);
+  const MeshState after = state_of(mesh);
+  RC_ASSERT(validate(after.soup).valid);
   const std::vector<bool> feature = feature_vertices(box, 0.15);
+  RC_ASSERT(check_enhanced(before, after, box, feature, crease, result) == 0U);
   std::size_t moved = 0;
   for (std::size_t v = 0; v < box.positions.size(); ++v) {
     if (!feature[v]) continue;
+    const Mesh::VertexHandle handle(static_cast<int>(v));
+    RC_ASSERT(!mesh.status(handle).deleted());
+    const Vec3 p = to_vec3(mesh.point(handle));
     if (!crease[v]) {
-      RC_ASSERT(after.positions[v] == box.positions[v]);
+      RC_ASSERT(p == box.positions[v]);
       continue;
     }
     const Vec3& a = box.positions[(*crease[v])[0]];
     const Vec3& b = box.positions[(*crease[v])[1]];
-    const Vec3& p = after.positions[v];
     const std::array<double, 3> pa{a.x, a.y, a.z}, pb{b.x, b.y, b.z}, pp{p.x, p.y, p.z};
     // (An end may be reached once the vertex there has slid away itself.)
     for (std::size_t k = 0; k < 3; ++k) {
@@ -1021,11 +1147,64 @@ RC_GTEST_PROP(Enhance, CreaseVerticesOfABoxStayOnTheirEdges, ()) {
   RC_ASSERT(result.sliding_vertices == static_cast<std::size_t>(
                                            std::count_if(crease.begin(), crease.end(), [](const auto& c) { return c; })));
   RC_CLASSIFY(moved > 0, "a crease vertex moved");
+  RC_CLASSIFY(result.collapses > 0, "collapsed a short edge");
+  RC_CLASSIFY(result.splits > 0, "split a long edge");
 }
 
 RC_GTEST_PROP(Enhance, WholePipelineOnSharpBoxesStaysValid, ()) {
   const EnhanceResult result = check_pipeline(*verify::sharp_box());
   RC_CLASSIFY(result.rejected_moves > 0, "guard refused a move");
+}
+
+//! The standard deviation of the edge lengths of a closed soup over their mean, each edge once.
+double edge_length_variation(const TriangleSoup& soup) {
+  std::vector<double> lengths;
+  for (const Triangle& t : soup.triangles) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      // Each edge of a closed oriented manifold runs one way in one face and the other way in the other.
+      if (t[k] < t[(k + 1) % 3]) lengths.push_back(norm(soup.positions[t[(k + 1) % 3]] - soup.positions[t[k]]));
+    }
+  }
+  double sum = 0.0;
+  for (const double l : lengths) sum += l;
+  const double mean = sum / static_cast<double>(lengths.size());
+  double squares = 0.0;
+  for (const double l : lengths) squares += (l - mean) * (l - mean);
+  return std::sqrt(squares / static_cast<double>(lengths.size())) / mean;
+}
+
+// What the length pass is for (ALGORITHM.md 5.5.0): decimation leaves edge lengths uneven, and flips and
+// moves alone do not take vertices from dense regions to sparse ones. On the pipeline's way (conversion,
+// decimation to the input's face count with the features pinned) over the bundled sample, the default
+// enhancement both collapses and splits, and ends with edge lengths that vary measurably less than
+// without the pass.
+TEST(Enhance, LengthPassEvensOutEdgeLengths) {
+  const TriangleSoup input = read_mesh(std::string(MESH567_SOURCE_DIR) + "/app/sample/eight.off").soup;
+  ASSERT_TRUE(validate(input).valid);
+  const InputSurface surface(input, 0.15);
+  Mesh mesh = to_openmesh(input);
+  convert_to_567(mesh);
+  DecimateOptions decimate_options;
+  decimate_options.target_faces = input.triangles.size();
+  decimate_options.pinned = surface.features();
+  decimate_options.surface = &surface;
+  decimate(mesh, decimate_options);
+  const double decimated = edge_length_variation(to_soup(mesh));
+
+  Mesh without = mesh;
+  EnhanceOptions off;
+  off.equalise_lengths = false;
+  const EnhanceResult plain = enhance(without, surface, off);
+  EXPECT_EQ(plain.collapses + plain.splits, 0U);
+  const EnhanceResult result = enhance(mesh, surface, {});
+  EXPECT_GT(result.collapses, 0U);
+  EXPECT_GT(result.splits, 0U);
+  const double with_pass = edge_length_variation(to_soup(mesh));
+  const double without_pass = edge_length_variation(to_soup(without));
+  std::printf("edge length variation: %.4f decimated, %.4f enhanced without the length pass, %.4f with it "
+              "(%zu collapses, %zu splits)\n",
+              decimated, without_pass, with_pass, result.collapses, result.splits);
+  EXPECT_LT(with_pass, 0.9 * without_pass);
 }
 
 TEST(Enhance, FineMeshOverCoarseSurfaceIsFast) {
@@ -1037,12 +1216,14 @@ TEST(Enhance, FineMeshOverCoarseSurfaceIsFast) {
   const auto start = std::chrono::steady_clock::now();
   const EnhanceResult result = enhance(mesh, InputSurface(input, 0.15), {});
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("enhanced %zu vertices in %.2f s\n", mesh.n_vertices(), seconds);
+  const TriangleSoup after = to_soup(mesh);
+  std::printf("enhanced %zu vertices in %.2f s\n", after.positions.size(), seconds);
   EXPECT_EQ(result.iterations, 10U);
-  // Spot-check the surface condition by brute force on every 997th vertex.
+  // Spot-check the surface condition by brute force on every 997th live vertex (the length pass
+  // deletes some).
   const double tolerance = 1e-9 * bounding_box_diagonal(input);
-  for (std::size_t i = 0; i < mesh.n_vertices(); i += 997) {
-    EXPECT_LE(distance_to_surface(to_vec3(mesh.point(Mesh::VertexHandle(static_cast<int>(i)))), input), tolerance);
+  for (std::size_t i = 0; i < after.positions.size(); i += 997) {
+    EXPECT_LE(distance_to_surface(after.positions[i], input), tolerance);
   }
 }
 
