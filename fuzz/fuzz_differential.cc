@@ -58,7 +58,8 @@ void require(bool condition, const char* stage, const char* what) {
 //! bit 1 enhance, bits 3 and 4 threads (1 to 4; never 0, whose meaning depends on the machine and would
 //! not replay), bit 6 test mode (see kMaxCheckedFaces); the other bits mean nothing here (fuzz_remesh's
 //! stop stage and second run). Bytes 2 to 6: alpha, flip_flatness (both phases'), rigidity, smooth_speed,
-//! iterations 0 to 3.
+//! iterations 0 to 3 (byte 6's bits 0 and 1; its bit 2 turns enhancement's length pass off, as in
+//! fuzz_remesh, so that both its collapses and splits and the enhancement without them are compared).
 RemeshOptions choose(const std::array<std::uint8_t, kOptionBytes>& b, std::size_t input_faces) {
   RemeshOptions o;
   if (b[0] != 255) {
@@ -74,6 +75,7 @@ RemeshOptions choose(const std::array<std::uint8_t, kOptionBytes>& b, std::size_
   o.rigidity = -1.0 + 2.0 * b[4] / 255.0;
   o.smooth_speed = b[5] / 255.0;
   o.iterations = b[6] % 4;
+  o.equalise_lengths = (b[6] & 4U) == 0;
   return o;
 }
 

@@ -11,12 +11,15 @@
 //  - the number of components, their genera or the Euler characteristic changed;
 //  - decimation added faces or removed an odd number, or its stop reason disagrees with the target
 //    (target_reached with more faces than the target, no_flip_possible with at most as many);
+//  - enhancement changed the face count without the length pass, or with it by an odd number or out of
+//    the band [floor(0.99 F), floor(1.04 F)] around the F faces it started from (ALGORITHM.md §5.5.0);
 //  - the stop reason, the stage reports or the final face count disagree with the options;
 //  - an output vertex is farther than 1e-9 of the diagonal from the input surface (ALGORITHM.md §5.6:
 //    every stage keeps every vertex on it; checked by brute force, on inputs of up to kMaxCheckedFaces);
 //  - two runs on the same input and options differ (checked for inputs that ask for it).
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -53,7 +56,8 @@ void require(bool condition) {
 //! Byte 0: target faces as a multiple (in 64ths) of the input's, 255 for none. Byte 1: bit 0 decimate,
 //! bit 1 enhance, bit 2 stop after stage (byte 1 >> 3) % 5, bit 6 check invariants, bit 7 run twice.
 //! Bytes 2 to 6: alpha, flip_flatness (both phases'), rigidity, smooth_speed, iterations 0 to 3 (byte 6's
-//! bit 7 is kRepairBit, read by pipeline_case).
+//! bits 0 and 1; its bit 2 turns enhancement's length pass off, so that the seeds, which leave it clear,
+//! keep the default; its bit 7 is kRepairBit, read by pipeline_case).
 struct Choice {
   RemeshOptions options;
   bool run_twice = false;
@@ -78,6 +82,7 @@ Choice choose(const std::array<std::uint8_t, kOptionBytes>& b, std::size_t input
   o.rigidity = -1.0 + 2.0 * b[4] / 255.0;
   o.smooth_speed = b[5] / 255.0;
   o.iterations = b[6] % 4;
+  o.equalise_lengths = (b[6] & 4U) == 0;
   return choice;
 }
 
@@ -139,14 +144,29 @@ void check(const TriangleSoup& input, const mesh567::MeshStats& before, const Re
       require(result.stop_reason == "no_flip_possible");
       require(faces_after > target);
     }
-    if (last == Stage::enhance) {
-      require(result.stages.back().faces == faces_after);
-    }
   } else if (o.stop_after == last && last != Stage::enhance) {
     require(result.stop_reason == std::string("stopped_after_") + mesh567::stage_name(last));
   } else {
     require(!o.decimate && result.stop_reason == "decimation_disabled");
   }
+}
+
+//! Enhancement keeps the face count, or with the length pass changes it by collapses and splits of two
+//! faces each within [floor(0.99 F), floor(1.04 F)], F the faces it starts from (the products in doubles).
+void check_enhancement_faces(const RemeshOptions& o, const mesh567::RemeshResult& result) {
+  const auto enhanced = std::find_if(result.stages.begin(), result.stages.end(), [](const mesh567::StageReport& s) {
+    return s.name == mesh567::stage_name(Stage::enhance);
+  });
+  if (enhanced == result.stages.end()) return;
+  const std::size_t before = (enhanced - 1)->faces;
+  const std::size_t after = enhanced->faces;
+  if (!o.equalise_lengths) {
+    require(after == before);
+    return;
+  }
+  require(after % 2 == before % 2);
+  require(after >= static_cast<std::size_t>(std::floor(0.99 * static_cast<double>(before))));
+  require(after <= static_cast<std::size_t>(std::floor(1.04 * static_cast<double>(before))));
 }
 
 void check_repair(const TriangleSoup& read, const TriangleSoup& repaired, const mesh567::MeshStats& after) {
@@ -185,6 +205,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     require(false);
   }
   check(input, before, choice.options, result);
+  check_enhancement_faces(choice.options, result);
   if (choice.run_twice) {
     require(same_bits(mesh567::reference::remesh(input, choice.options).mesh, result.mesh));
   }

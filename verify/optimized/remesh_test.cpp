@@ -1,8 +1,9 @@
 // The whole optimized pipeline against the reference (remesh with the same options): on generated
 // closed meshes of genus 0-10, the stress families, several components and CGAL's real meshes up to
-// 20K faces, with random stop stages, decimation and enhancement on or off and random targets, both
-// give the same output soup bit for bit, the same stop reason, the same subdivision flag and the same
-// per-stage vertex and face counts, every output vertex lies on the input surface; both reject an invalid input with std::invalid_argument.
+// 20K faces, with random stop stages, decimation, enhancement and its length pass on or off and random
+// targets, both give the same output soup bit for bit, the same stop reason, the same subdivision flag
+// and the same per-stage vertex and face counts, every output vertex lies on the input surface; both
+// reject an invalid input with std::invalid_argument.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
@@ -47,6 +48,7 @@ RemeshOptions random_options(std::size_t faces) {
   if (*rc::gen::arbitrary<bool>()) options.target_faces = *rc::gen::inRange<std::size_t>(0, 4 * faces + 1);
   options.decimate = *rc::gen::weightedElement<bool>({{4, true}, {1, false}});
   options.enhance = *rc::gen::weightedElement<bool>({{4, true}, {1, false}});
+  options.equalise_lengths = *rc::gen::weightedElement<bool>({{3, true}, {1, false}});
   if (*rc::gen::weightedElement<bool>({{1, true}, {3, false}})) {
     options.stop_after = *rc::gen::element(Stage::low_valence, Stage::subdivide, Stage::high_valence,
                                            Stage::decimate, Stage::enhance);
