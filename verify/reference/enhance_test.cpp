@@ -211,7 +211,7 @@ std::size_t check_enhanced(const MeshState& before, const MeshState& after, cons
         RC_ASSERT(p == input.positions[h]);
       }
     }
-    if (distance_to_surface(p, input) <= tolerance) continue;
+    if (verify::within_distance_of_surface(p, input, tolerance)) continue;
     RC_ASSERT(result.rejected_moves >= result.iterations);
     RC_ASSERT(was.contains(h));
     RC_ASSERT(p == before.soup.positions[was.at(h)] ||
@@ -1204,7 +1204,7 @@ TEST(Enhance, LengthPassEvensOutEdgeLengths) {
   std::printf("edge length variation: %.4f decimated, %.4f enhanced without the length pass, %.4f with it "
               "(%zu collapses, %zu splits)\n",
               decimated, without_pass, with_pass, result.collapses, result.splits);
-  EXPECT_LT(with_pass, 0.9 * without_pass);
+  EXPECT_LT(with_pass, 0.75 * without_pass);
 }
 
 TEST(Enhance, FineMeshOverCoarseSurfaceIsFast) {
@@ -1218,7 +1218,7 @@ TEST(Enhance, FineMeshOverCoarseSurfaceIsFast) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const TriangleSoup after = to_soup(mesh);
   std::printf("enhanced %zu vertices in %.2f s\n", after.positions.size(), seconds);
-  EXPECT_EQ(result.iterations, 10U);
+  EXPECT_EQ(result.iterations, static_cast<std::size_t>(EnhanceOptions{}.iterations));
   // Spot-check the surface condition by brute force on every 997th live vertex (the length pass
   // deletes some).
   const double tolerance = 1e-9 * bounding_box_diagonal(input);

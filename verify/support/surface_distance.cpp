@@ -106,12 +106,30 @@ double distance_to_surface(const Vec3& p, const TriangleSoup& surface) {
   return static_cast<double>(best);
 }
 
+bool within_distance_of_surface(const Vec3& p, const TriangleSoup& surface, double tolerance) {
+  // The distance to a triangle is at least the distance to its bounding box; the slack covers the
+  // rounding of the box's bounds in doubles, so that no triangle within tolerance is skipped.
+  const double magnitude = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  const double slack = 2.0 * tolerance + 4.0 * std::numeric_limits<double>::epsilon() * magnitude;
+  const auto outside = [&](double v, double a, double b, double c) {
+    return v < std::min({a, b, c}) - slack || v > std::max({a, b, c}) + slack;
+  };
+  for (const Triangle& t : surface.triangles) {
+    const Vec3& a = surface.positions[t[0]];
+    const Vec3& b = surface.positions[t[1]];
+    const Vec3& c = surface.positions[t[2]];
+    if (outside(p.x, a.x, b.x, c.x) || outside(p.y, a.y, b.y, c.y) || outside(p.z, a.z, b.z, c.z)) continue;
+    if (static_cast<double>(distance_to_triangle(p, a, b, c)) <= tolerance) return true;
+  }
+  return false;
+}
+
 std::vector<std::size_t> positions_off_surface(const TriangleSoup& mesh, const TriangleSoup& surface,
                                                double relative_tolerance) {
   const double tolerance = relative_tolerance * bounding_box_diagonal(surface);
   std::vector<std::size_t> off;
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    if (distance_to_surface(mesh.positions[i], surface) > tolerance) off.push_back(i);
+    if (!within_distance_of_surface(mesh.positions[i], surface, tolerance)) off.push_back(i);
   }
   return off;
 }

@@ -16,6 +16,10 @@ double bounding_box_diagonal(const TriangleSoup& soup);
 //! so that slivers do not distort it. O(F).
 double distance_to_surface(const Vec3& p, const TriangleSoup& surface);
 
+//! Whether p is within `tolerance` of some triangle of `surface`: distance_to_surface(p, surface) <=
+//! tolerance, without measuring the triangles whose bounding box is clearly farther. O(F), fast.
+bool within_distance_of_surface(const Vec3& p, const TriangleSoup& surface, double tolerance);
+
 //! Indices of the positions of `mesh` farther than relative_tolerance × the diagonal of `surface` from
 //! `surface`. O(V · F): small meshes only.
 std::vector<std::size_t> positions_off_surface(const TriangleSoup& mesh, const TriangleSoup& surface,
