@@ -38,6 +38,16 @@ std::optional<std::pair<std::size_t, std::size_t>> flip_within(std::vector<NewFa
   return std::pair{*first, *second};
 }
 
+// The third corner of the face of `faces` on the directed edge (p, q), or kInvalid.
+Index third_corner(const std::vector<NewFace>& faces, Index p, Index q) {
+  for (const NewFace& f : faces) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (f.corners[k] == p && f.corners[(k + 1) % 3] == q) return f.corners[(k + 2) % 3];
+    }
+  }
+  return kInvalid;
+}
+
 }  // namespace
 
 LengthPass::LengthPass(HalfEdgeMesh& mesh, std::vector<VertexIndex>& correspondence, std::vector<std::uint8_t>& feature,
@@ -160,23 +170,8 @@ bool LengthPass::try_collapse(Index h) {
   } else {
     const long merged_change = static_cast<long>(dx) - 4 - 1;
     for (const Index w : ring) {
-      std::vector<NewFace> faces = after;
-      const Index o1 = [&] {
-        for (const NewFace& f : after) {
-          for (std::size_t k = 0; k < 3; ++k) {
-            if (f.corners[k] == y && f.corners[(k + 1) % 3] == w) return f.corners[(k + 2) % 3];
-          }
-        }
-        return kInvalid;
-      }();
-      const Index o2 = [&] {
-        for (const NewFace& f : after) {
-          for (std::size_t k = 0; k < 3; ++k) {
-            if (f.corners[k] == w && f.corners[(k + 1) % 3] == y) return f.corners[(k + 2) % 3];
-          }
-        }
-        return kInvalid;
-      }();
+      const Index o1 = third_corner(after, y, w);
+      const Index o2 = third_corner(after, w, y);
       if (o1 == kInvalid || o2 == kInvalid || mesh_.find_halfedge(o1, o2) != kInvalid) continue;
       const std::array<ValenceChange, 6> changes{
           ValenceChange{y, static_cast<long>(dy), merged_change}, ValenceChange{u1, static_cast<long>(du1), -1},
@@ -186,6 +181,7 @@ bool LengthPass::try_collapse(Index h) {
           ValenceChange{o2, static_cast<long>(mesh_.valence(o2)), +1}};
       const std::optional<long> deviation = final_valence_deviation(changes);
       if (!deviation) continue;
+      std::vector<NewFace> faces = after;
       const auto flipped = flip_within(faces, y, w);
       if (!flipped) continue;
       const auto [i, j] = *flipped;
