@@ -137,6 +137,27 @@ TEST_F(CliTest, SameInputSameOutputBytes) {
   EXPECT_FALSE(slurp(a).empty());
 }
 
+// --no-length-pass keeps decimation's vertices and faces through enhancement; without it the sample's
+// enhancement collapses and splits some (checked, or the first expectation would prove nothing).
+TEST_F(CliTest, NoLengthPassKeepsDecimationsVertexAndFaceCounts) {
+  const auto counts = [&](const std::string& flags) {
+    const fs::path stats = dir_ / "stats.json";
+    const CommandResult r =
+        run("remesh -q " + kSample + " -o " + (dir_ / "o.off").string() + " --stats-json " + stats.string() + flags);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const auto json = nlohmann::json::parse(slurp(stats));
+    const auto& stages = json["stages"];
+    EXPECT_EQ(stages[stages.size() - 2]["name"], "decimate");
+    return std::array<std::size_t, 4>{stages[stages.size() - 2]["vertices"], stages[stages.size() - 2]["faces"],
+                                      json["output"]["vertices"], json["output"]["faces"]};
+  };
+  const std::array<std::size_t, 4> without = counts(" --no-length-pass");
+  EXPECT_EQ(without[0], without[2]);
+  EXPECT_EQ(without[1], without[3]);
+  const std::array<std::size_t, 4> with = counts("");
+  EXPECT_NE(with[0], with[2]);
+}
+
 // --flip-flatness bounded both phases' flips before --enhance-flip-flatness existed: alone it still does,
 // and the enhancement bound given beside it wins. The sample's enhancement flips at 0.5 differ from those
 // at 0.95, so the first and last outputs differ (checked, or the test would prove nothing).
