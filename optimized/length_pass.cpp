@@ -214,6 +214,10 @@ bool LengthPass::try_split(Index h) {
   const auto current = [&](Index v) -> const Vec3& { return mesh_.position(v); };
   const Triangle xyc{x, y, c};
   const Triangle yxd{y, x, d};
+  // The two split faces are replaced by every variant: their normals and shapes are computed once.
+  const Vec3 normal_c = face_normal(xyc, current);
+  const Vec3 normal_d = face_normal(yxd, current);
+  const double split_worst = std::max(face_cosine(xyc, current), face_cosine(yxd, current));
 
   struct Best {
     double worst = 0.0;
@@ -231,17 +235,14 @@ bool LengthPass::try_split(Index h) {
     if (z == x || z == y || z == c || z == d) continue;
     if (!split_flip_valences_allowed(mesh_.valence(e), mesh_.valence(t), mesh_.valence(z))) continue;
     const Triangle beyond{mesh_.tail(outside), mesh_.tip(outside), z};
-    const std::array<Vec3, 3> replaced{face_normal(xyc, current), face_normal(yxd, current),
-                                       face_normal(beyond, current)};
+    const std::array<Vec3, 3> replaced{normal_c, normal_d, face_normal(beyond, current)};
     std::vector<NewFace> faces{{{x, n, c}, replaced, 3}, {{n, y, c}, replaced, 3}, {{y, n, d}, replaced, 3},
                                {{n, x, d}, replaced, 3}, {beyond, replaced, 3}};
     if (!flip_within(faces, e, s)) continue;
     const auto at = [&](Index v) { return v == n ? PlacedVertex{midpoint.point, midpoint.corner} : placed(v); };
     const std::optional<double> worst = judge_new_faces(faces, at, normals_, inversion_);
     if (!worst) continue;
-    const double old_worst =
-        std::max({face_cosine(xyc, current), face_cosine(yxd, current), face_cosine(beyond, current)});
-    if (!keeps_shape(*worst, old_worst)) continue;
+    if (!keeps_shape(*worst, std::max(split_worst, face_cosine(beyond, current)))) continue;
     if (!best || *worst < best->worst) best = Best{*worst, e, s};
   }
   if (!best) return false;
