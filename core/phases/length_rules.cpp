@@ -16,6 +16,25 @@ LengthTargets length_targets(double input_area, std::size_t faces) {
   return targets;
 }
 
+CollapseAttempts collapse_attempts(LengthRole x, LengthRole y, bool crease_edge) {
+  const bool x_free = x == LengthRole::kFree;
+  const bool y_free = y == LengthRole::kFree;
+  if (x_free && y_free) return {{true, false}, 1};
+  if (x_free || y_free) return {{x_free, false}, 1};
+  CollapseAttempts attempts;
+  if (!crease_edge) return attempts;
+  if (x == LengthRole::kCrease) attempts.removes_x[attempts.count++] = true;
+  if (y == LengthRole::kCrease) attempts.removes_x[attempts.count++] = false;
+  return attempts;
+}
+
+bool split_allowed(LengthRole x, LengthRole y, bool crease_edge) {
+  const bool x_free = x == LengthRole::kFree;
+  const bool y_free = y == LengthRole::kFree;
+  if (x_free != y_free) return false;
+  return x_free || !crease_edge;
+}
+
 bool keeps_shape(double worst, double old_worst) {
   static const double fifteen_degrees = std::cos(15.0 * std::numbers::pi / 180.0);
   return worst <= std::max(old_worst, fifteen_degrees);

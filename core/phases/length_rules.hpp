@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
@@ -39,6 +40,21 @@ struct LengthTargets {
   std::size_t max_faces = 0;  //!< floor(1.04 * faces): a split needs at most this - 2
 };
 LengthTargets length_targets(double input_area, std::size_t faces);
+
+//! What the pass may do at a vertex (§5.5.0 "Roles"): a free vertex (not a feature, or added by a split),
+//! a crease vertex or a fixed one (§5.2).
+enum class LengthRole : std::uint8_t { kFree, kCrease, kFixed };
+
+//! The collapses the pass tries for a short edge (x, y), x < y, in order: the i-th of `count` removes x
+//! into y when removes_x[i], else y into x. `crease_edge` is whether (x, y) is a crease edge of the mesh.
+struct CollapseAttempts {
+  std::array<bool, 2> removes_x{};
+  std::size_t count = 0;
+};
+CollapseAttempts collapse_attempts(LengthRole x, LengthRole y, bool crease_edge);
+
+//! Whether the pass may split a long edge (x, y) whose endpoints have these roles.
+bool split_allowed(LengthRole x, LengthRole y, bool crease_edge);
 
 //! A face an operation makes (oriented corners) and the unit normals of the faces it replaces, which its
 //! own normal must stay within the flatness of.
@@ -95,6 +111,15 @@ template <class Position>
 double face_cosine(const Triangle& t, const Position& position) {
   const Triangle c = canonical(t);
   return numeric::largest_cosine(position(c[0]), position(c[1]), position(c[2]));
+}
+
+//! Whether edge (x, y), with faces (x, y, o1) and (y, x, o2), is a crease edge of the mesh: the unit
+//! normals of the two faces (canonical corners, vertex v at position(v)) have a dot product below
+//! `rigidity`, the input's feature threshold.
+template <class Position>
+bool is_crease_edge(VertexIndex x, VertexIndex y, VertexIndex o1, VertexIndex o2, const Position& position,
+                    double rigidity) {
+  return dot(face_normal(Triangle{x, y, o1}, position), face_normal(Triangle{y, x, o2}, position)) < rigidity;
 }
 
 //! Whether a candidate whose new faces have largest cosine `worst` keeps the shape of the faces it removes,
