@@ -22,8 +22,10 @@ using mesh567::EnhanceResult;
 //! nearest point of its two input crease edges (5.5.2); the other feature vertices stay fixed. Every
 //! vertex has a correspondence, an input vertex whose star it lies on; a face is upright when it faces
 //! along the sum of its corners' input vertex normals there (ALGORITHM.md 5.4). Each iteration first, when
-//! options.equalise_lengths, collapses short edges and splits long ones (5.5.0: never at a feature vertex,
-//! each with the flip that keeps every valence in 5..7, the face count within 0.99..1.04 of its count at
+//! options.equalise_lengths, collapses short edges and splits long ones (5.5.0: a free vertex into any
+//! neighbour, a crease vertex into a feature neighbour along a crease edge of the mesh, a fixed vertex
+//! never, no feature vertex moved; a split between two free vertices, or two features across a non-crease
+//! edge; each with the flip that keeps every valence in 5..7, the face count within 0.99..1.04 of its count at
 //! the start; a collapse deletes its removed vertex, a split appends its new one); then it flips, in
 //! ascending vertex-pair order, every
 //! edge whose flip keeps all valences in 5..7, stays flat and upright and raises the smaller minimum angle
@@ -35,7 +37,8 @@ using mesh567::EnhanceResult;
 //! refused (counted in rejected_moves).
 //! Guarantees: only flips, splits and collapses change the face list, so a 5-6-7 mesh stays 5-6-7 with
 //! the same genus, and without equalise_lengths the vertex set and face count are kept; feature vertices
-//! are never created or deleted; fixed feature vertices are bitwise unmoved and crease vertices
+//! are never created, fixed ones never deleted (a crease vertex only by a length-pass collapse, after
+//! which it is not live); fixed feature vertices are bitwise unmoved and crease vertices
 //! stay on their crease edges; no accepted move, flip, split or collapse
 //! makes a face degenerate, hence a mesh that validate() accepts stays valid; the number of reversed
 //! faces never increases (so a mesh with none keeps none). A vertex that ever moved lies on an input triangle

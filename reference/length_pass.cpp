@@ -65,7 +65,13 @@ class LengthPass {
     for (const Edge& edge : short_edges) {
       // Collapses only lower the face count, so no later one is allowed either.
       if (live_faces_ < targets_.min_faces + 2) break;
-      if (is_edge(edge.x, edge.y) && length(edge.x, edge.y) < targets_.shortest) collapse(edge.x, edge.y);
+      if (!is_edge(edge.x, edge.y) || !(length(edge.x, edge.y) < targets_.shortest)) continue;
+      // The roles and the crease-edge test as they are at the visit; the first attempt that passes is made.
+      const CollapseAttempts attempts = collapse_attempts(role(edge.x), role(edge.y), crease_edge(edge.x, edge.y));
+      for (std::size_t i = 0; i < attempts.count; ++i) {
+        const bool performed = attempts.removes_x[i] ? collapse(edge.x, edge.y) : collapse(edge.y, edge.x);
+        if (performed) break;
+      }
     }
     std::vector<Edge> long_edges = edges_where([&](double l) { return l > targets_.longest; });
     std::sort(long_edges.begin(), long_edges.end(), [](const Edge& a, const Edge& b) {
@@ -75,7 +81,8 @@ class LengthPass {
     for (const Edge& edge : long_edges) {
       // Splits only raise the face count.
       if (live_faces_ + 2 > targets_.max_faces) break;
-      if (is_edge(edge.x, edge.y) && length(edge.x, edge.y) > targets_.longest) split(edge.x, edge.y);
+      if (!is_edge(edge.x, edge.y) || !(length(edge.x, edge.y) > targets_.longest)) continue;
+      if (split_allowed(role(edge.x), role(edge.y), crease_edge(edge.x, edge.y))) split(edge.x, edge.y);
     }
   }
 
@@ -85,6 +92,18 @@ class LengthPass {
   long valence(VertexIndex v) const { return static_cast<long>(mesh_.valence(handle(v))); }
   double length(VertexIndex x, VertexIndex y) const { return norm(position(y) - position(x)); }
   bool feature(VertexIndex v) const { return v < input_surface_.features().size() && input_surface_.features()[v]; }
+  //! 5.5.0 "Roles": free unless a feature vertex (5.2; a vertex a split added is never one), then a crease
+  //! vertex or fixed as input vertex v is.
+  LengthRole role(VertexIndex v) const {
+    if (!feature(v)) return LengthRole::kFree;
+    return input_surface_.creases()[v] ? LengthRole::kCrease : LengthRole::kFixed;
+  }
+  //! Whether the edge (x, y) is a crease edge of the mesh (5.5.0): its two faces' unit normals, canonical
+  //! corners at the current positions, have a dot product below the input's rigidity.
+  bool crease_edge(VertexIndex x, VertexIndex y) const {
+    return is_crease_edge(x, y, opposite(x, y), opposite(y, x), [&](VertexIndex v) { return position(v); },
+                          input_surface_.rigidity());
+  }
 
   bool is_edge(VertexIndex x, VertexIndex y) const {
     return !mesh_.status(handle(x)).deleted() && !mesh_.status(handle(y)).deleted() &&
@@ -102,7 +121,7 @@ class LengthPass {
     return n;
   }
 
-  //! The edges (x < y) without a feature endpoint whose length passes `keep`.
+  //! The edges (x < y) whose length passes `keep`, whatever their endpoints' roles (checked at the visit).
   template <class Keep>
   std::vector<Edge> edges_where(const Keep& keep) const {
     std::vector<Edge> edges;
@@ -112,7 +131,6 @@ class LengthPass {
       const VertexIndex b = index(mesh_.to_vertex_handle(h));
       const VertexIndex x = std::min(a, b);
       const VertexIndex y = std::max(a, b);
-      if (feature(x) || feature(y)) continue;
       const double l = length(x, y);
       if (keep(l)) edges.push_back({l, x, y});
     }
@@ -155,8 +173,9 @@ class LengthPass {
     return variant;
   }
 
-  //! Collapses the short edge (x, y), x < y, into y when a variant and placement pass (5.5.0).
-  void collapse(VertexIndex x, VertexIndex y) {
+  //! Removes x into its neighbour y, the survivor (either may be the larger index), when a variant and
+  //! placement pass (5.5.0); whether it did. A feature survivor keeps its position and correspondence.
+  bool collapse(VertexIndex x, VertexIndex y) {
     const VertexIndex u1 = opposite(x, y);
     const VertexIndex u2 = opposite(y, x);
     const std::vector<VertexIndex> around_x = neighbours(x);
@@ -165,7 +184,7 @@ class LengthPass {
     for (const VertexIndex w : around_y) {
       common += static_cast<std::size_t>(std::count(around_x.begin(), around_x.end(), w));
     }
-    if (common != 2) return;
+    if (common != 2) return false;
     std::vector<VertexIndex> ring = around_x;
     ring.insert(ring.end(), around_y.begin(), around_y.end());
     std::sort(ring.begin(), ring.end());
@@ -201,9 +220,14 @@ class LengthPass {
       }
     }
 
-    const numeric::StarLanding midpoint = land_midpoint(input_surface_.stars(), position(x), correspondence_[x],
-                                                        position(y), correspondence_[y]);
-    const std::array<PlacedVertex, 3> placements{{{midpoint.point, midpoint.corner}, current(x), current(y)}};
+    std::vector<PlacedVertex> placements;
+    if (feature(y)) {
+      placements.push_back(current(y));
+    } else {
+      const numeric::StarLanding midpoint = land_midpoint(input_surface_.stars(), position(x), correspondence_[x],
+                                                          position(y), correspondence_[y]);
+      placements = {{midpoint.point, midpoint.corner}, current(x), current(y)};
+    }
     const double coverage = kCollapseCoverage * targets_.target;
     struct Choice {
       const CollapseVariant* variant;
@@ -229,7 +253,7 @@ class LengthPass {
         }
       }
     }
-    if (!best) return;
+    if (!best) return false;
     mesh_.collapse(mesh_.find_halfedge(handle(x), handle(y)));
     mesh_.set_point(handle(y), to_point(best->placement.position));
     correspondence_[y] = best->placement.correspondence;
@@ -238,6 +262,7 @@ class LengthPass {
     }
     live_faces_ -= 2;
     ++result_.collapses;
+    return true;
   }
 
   //! Splits the long edge (x, y), x < y, and flips the link edge of the new vertex that a passing variant

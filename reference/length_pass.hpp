@@ -15,8 +15,12 @@
 namespace mesh567::reference {
 
 //! One length pass: first the short edges are collapsed, then the long ones split, in the orders of 5.5.0,
-//! never an edge with a feature endpoint (pipeline vertex i < input size with input_surface.features()[i]),
-//! each only while the face count stays within targets' band. `normals` are the input's vertex normals
+//! each only while the face count stays within targets' band and the endpoints' roles allow it (5.5.0
+//! "Roles": pipeline vertex i is a feature when i < input size and input_surface.features()[i], then a
+//! crease vertex when input_surface.creases()[i] has a value, else fixed; collapse_attempts and
+//! split_allowed decide). A free vertex collapses into any neighbour, a crease vertex only into a feature
+//! neighbour along a crease edge of the mesh (is_crease_edge, input_surface.rigidity()), a fixed vertex
+//! never; a feature survivor keeps its position and correspondence. `normals` are the input's vertex normals
 //! (5.3), `correspondence` one input vertex per vertex slot. A collapse deletes the removed vertex (its
 //! slot stays, no garbage collection); a split appends its new vertex, so its index is the slot count,
 //! and appends its correspondence. `live_faces` must be the live face count and is kept so;
