@@ -313,10 +313,11 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
   }
   // The correspondences of the vertices that are not features come from where they are (§5.4).
   std::vector<VertexIndex> correspondence(live.size(), 0);
-  std::vector<std::uint8_t> dense_feature(live.size(), 0);
+  std::vector<LengthRole> role(live.size(), LengthRole::kFree);
   for (Index i = 0; i < live.size(); ++i) {
-    dense_feature[i] = feature[live[i]] ? 1 : 0;
-    if (feature[live[i]]) correspondence[i] = live[i];
+    if (!feature[live[i]]) continue;
+    role[i] = fixed[live[i]] ? LengthRole::kFixed : LengthRole::kCrease;
+    correspondence[i] = live[i];
   }
   parallel_for(live.size(), options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
@@ -334,7 +335,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
     for (Index v = 0; v < dense.vertex_slots(); ++v) {
       if (!dense.vertex_live(v) || (v < live.size() && fixed[live[v]])) continue;
       movable.push_back(v);
-      crease.push_back(dense_feature[v] ? input_crease[live[v]] : std::nullopt);
+      crease.push_back(role[v] == LengthRole::kCrease ? input_crease[live[v]] : std::nullopt);
     }
   };
   collect_movable();
@@ -358,7 +359,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     if (options.equalise_lengths) {
       const std::size_t changes_before = changes.size();
-      LengthPass length_pass(dense, correspondence, dense_feature, stars, normals, inversion, targets, changes);
+      LengthPass length_pass(dense, correspondence, role, input_surface.rigidity(), stars, normals, inversion, targets, changes);
       length_pass.run(result);
       if (changes.size() != changes_before) {
         collect_movable();

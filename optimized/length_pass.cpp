@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <optional>
+#include <span>
 #include <tuple>
 #include <utility>
 
@@ -50,10 +51,11 @@ Index third_corner(const std::vector<NewFace>& faces, Index p, Index q) {
 
 }  // namespace
 
-LengthPass::LengthPass(HalfEdgeMesh& mesh, std::vector<VertexIndex>& correspondence, std::vector<std::uint8_t>& feature,
+LengthPass::LengthPass(HalfEdgeMesh& mesh, std::vector<VertexIndex>& correspondence, std::vector<LengthRole>& role,
+                       double rigidity,
                        const numeric::SurfaceStars& stars, const std::vector<Vec3>& normals, InversionCheck& inversion,
                        const LengthTargets& targets, std::vector<TopologyChange>& changes)
-    : mesh_(mesh), correspondence_(correspondence), feature_(feature), stars_(stars), normals_(normals),
+    : mesh_(mesh), correspondence_(correspondence), role_(role), rigidity_(rigidity), stars_(stars), normals_(normals),
       inversion_(inversion), targets_(targets), changes_(changes) {}
 
 double LengthPass::length(Index x, Index y) const { return norm(mesh_.position(y) - mesh_.position(x)); }
@@ -65,7 +67,6 @@ std::vector<LengthPass::Candidate> LengthPass::candidates(bool short_edges) cons
     const Index h = HalfEdgeMesh::edge_halfedge(e);
     const Index x = std::min(mesh_.tail(h), mesh_.tip(h));
     const Index y = std::max(mesh_.tail(h), mesh_.tip(h));
-    if (feature_[x] || feature_[y]) continue;
     const double l = length(x, y);
     if (short_edges ? l < targets_.shortest : l > targets_.longest) found.push_back({l, x, y});
   }
@@ -86,14 +87,29 @@ void LengthPass::run(EnhanceResult& result) {
     if (mesh_.live_faces() < targets_.min_faces + 2) break;
     const Index h = mesh_.find_halfedge(c.x, c.y);
     if (h == kInvalid || !(length(c.x, c.y) < targets_.shortest)) continue;
-    if (try_collapse(h)) ++result.collapses;
+    const CollapseAttempts attempts = collapse_attempts(role_[c.x], role_[c.y], crease_between_features(h));
+    for (std::size_t i = 0; i < attempts.count; ++i) {
+      if (try_collapse(attempts.removes_x[i] ? h : HalfEdgeMesh::twin(h))) {
+        ++result.collapses;
+        break;
+      }
+    }
   }
   for (const Candidate& c : candidates(false)) {
     if (mesh_.live_faces() + 2 > targets_.max_faces) break;
     const Index h = mesh_.find_halfedge(c.x, c.y);
     if (h == kInvalid || !(length(c.x, c.y) > targets_.longest)) continue;
+    if (!split_allowed(role_[c.x], role_[c.y], crease_between_features(h))) continue;
     if (try_split(h)) ++result.splits;
   }
+}
+
+bool LengthPass::crease_between_features(Index h) const {
+  const Index x = mesh_.tail(h);
+  const Index y = mesh_.tip(h);
+  if (role_[x] == LengthRole::kFree || role_[y] == LengthRole::kFree) return false;
+  const auto current = [&](Index v) -> const Vec3& { return mesh_.position(v); };
+  return is_crease_edge(x, y, mesh_.opposite(h), mesh_.opposite(HalfEdgeMesh::twin(h)), current, rigidity_);
 }
 
 bool LengthPass::try_collapse(Index h) {
@@ -132,10 +148,15 @@ bool LengthPass::try_collapse(Index h) {
   std::sort(ring.begin(), ring.end());
   ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
 
-  const numeric::StarLanding midpoint =
-      land_midpoint(stars_, mesh_.position(x), correspondence_[x], mesh_.position(y), correspondence_[y]);
-  const std::array<PlacedVertex, 3> placements{
-      PlacedVertex{midpoint.point, midpoint.corner}, placed(x), placed(y)};
+  // A feature survivor keeps its position (§5.5.0): the landed midpoint and P(x) are tried only for a free one.
+  std::array<PlacedVertex, 3> placements{placed(y)};
+  std::size_t placement_count = 1;
+  if (role_[y] == LengthRole::kFree) {
+    const numeric::StarLanding midpoint =
+        land_midpoint(stars_, mesh_.position(x), correspondence_[x], mesh_.position(y), correspondence_[y]);
+    placements = {PlacedVertex{midpoint.point, midpoint.corner}, placed(x), placed(y)};
+    placement_count = 3;
+  }
   const Vec3 from_x = mesh_.position(x);
   const Vec3 from_y = mesh_.position(y);
 
@@ -148,7 +169,7 @@ bool LengthPass::try_collapse(Index h) {
   std::optional<Best> best;
   const auto try_variant = [&](const std::vector<NewFace>& faces, long deviation, Index spoke) {
     if (best && deviation > best->deviation) return;
-    for (const PlacedVertex& placement : placements) {
+    for (const PlacedVertex& placement : std::span(placements).first(placement_count)) {
       const bool near = std::all_of(ring.begin(), ring.end(), [&](Index r) {
         return norm(mesh_.position(r) - placement.position) <= targets_.longest;
       });
@@ -248,7 +269,7 @@ bool LengthPass::try_split(Index h) {
   if (!best) return false;
   const Index added = mesh_.split_edge(h, midpoint.point);
   correspondence_.push_back(midpoint.corner);
-  feature_.push_back(0);
+  role_.push_back(LengthRole::kFree);
   mesh_.flip(HalfEdgeMesh::edge(mesh_.find_halfedge(best->e, best->s)));
   for (const Index v : {x, added}) {
     const Index first = mesh_.out(v);

@@ -32,10 +32,11 @@ struct TopologyChange {
 
 class LengthPass {
  public:
-  //! `correspondence` and `feature` have one entry per vertex slot of `mesh` and grow with its splits.
-  LengthPass(HalfEdgeMesh& mesh, std::vector<VertexIndex>& correspondence, std::vector<std::uint8_t>& feature,
-             const numeric::SurfaceStars& stars, const std::vector<Vec3>& normals, InversionCheck& inversion,
-             const LengthTargets& targets, std::vector<TopologyChange>& changes);
+  //! `correspondence` and `role` have one entry per vertex slot of `mesh` and grow with its splits;
+  //! `rigidity` is the input's feature threshold, which decides the crease edges of the mesh.
+  LengthPass(HalfEdgeMesh& mesh, std::vector<VertexIndex>& correspondence, std::vector<LengthRole>& role,
+             double rigidity, const numeric::SurfaceStars& stars, const std::vector<Vec3>& normals,
+             InversionCheck& inversion, const LengthTargets& targets, std::vector<TopologyChange>& changes);
 
   //! One pass: the collapses, then the splits; counts them in `result`.
   void run(EnhanceResult& result);
@@ -51,16 +52,21 @@ class LengthPass {
     Index x;
     Index y;
   };
-  //! The edges between two non-features that are short (`short_edges`) or long, in the pass's order.
+  //! The edges that are short (`short_edges`) or long, in the pass's order.
   std::vector<Candidate> candidates(bool short_edges) const;
   double length(Index x, Index y) const;
+  //! Whether the edge of h joins two feature vertices and is a crease edge of the mesh: the only case in
+  //! which collapse_attempts and split_allowed ask.
+  bool crease_between_features(Index h) const;
+  //! The collapse of h's tail into its tip.
   bool try_collapse(Index h);
   bool try_split(Index h);
   PlacedVertex placed(Index v) const { return {mesh_.position(v), correspondence_[v]}; }
 
   HalfEdgeMesh& mesh_;
   std::vector<VertexIndex>& correspondence_;
-  std::vector<std::uint8_t>& feature_;
+  std::vector<LengthRole>& role_;
+  double rigidity_;
   const numeric::SurfaceStars& stars_;
   const std::vector<Vec3>& normals_;
   InversionCheck& inversion_;
