@@ -3,13 +3,18 @@
 // 15 degrees, the valence rules of the split's flip and of a collapse with its spoke flip (a vertex in
 // several roles counted once), the landed midpoint, the coverage test and the new faces' test
 // (degenerate, upright, flat to what they replace) on a box whose top is the plane z = 1; and the input's
-// area that the target comes from.
+// area that the target comes from; the roles' table of 5.5.0 (which collapses a short edge tries and
+// whether a long one may be split, for every pair of free, crease and fixed endpoints, on a crease edge of
+// the mesh or not) against the table written out here, and the crease-edge test on a right angle, a flat
+// pair and at its threshold.
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/numeric/face_geometry.hpp"
@@ -157,6 +162,119 @@ TEST(LengthRules, NewFacesMustBeSoundUprightAndFlatToWhatTheyReplace) {
                                                         face_cosine(Triangle{1, 5, 2}, position))));
   const std::array<NewFace, 2> one_bad{NewFace{{0, 1, 2}, up, 1}, NewFace{{0, 2, 1}, up, 1}};
   EXPECT_EQ(judge(one_bad), std::nullopt);
+}
+
+// ALGORITHM.md 5.5.0 "Roles", written out row by row from the text rather than derived: for a short edge
+// (x, y), x < y, the collapses tried in order, each naming the removed vertex ('x' removed into y, 'y'
+// removed into x), and whether a long edge (x, y) may be split.
+//   neither a feature:                       x into y;                 split
+//   exactly one a feature:                   the free one into it;     no split
+//   both features, crease edge of the mesh:  x into y if x is a crease vertex, then y into x if y is;
+//                                            no split
+//   both features, not a crease edge:        no collapse;              split
+struct RoleRow {
+  LengthRole x;
+  LengthRole y;
+  bool crease_edge;
+  std::string removed;  // the removed vertex of each attempt, in order
+  bool split;
+};
+constexpr LengthRole kFree = LengthRole::kFree, kCrease = LengthRole::kCrease, kFixed = LengthRole::kFixed;
+const std::vector<RoleRow> kRoleTable{
+    {kFree, kFree, false, "x", true},      {kFree, kFree, true, "x", true},
+    {kFree, kCrease, false, "x", false},   {kFree, kCrease, true, "x", false},
+    {kFree, kFixed, false, "x", false},    {kFree, kFixed, true, "x", false},
+    {kCrease, kFree, false, "y", false},   {kCrease, kFree, true, "y", false},
+    {kFixed, kFree, false, "y", false},    {kFixed, kFree, true, "y", false},
+    {kCrease, kCrease, false, "", true},   {kCrease, kCrease, true, "xy", false},
+    {kCrease, kFixed, false, "", true},    {kCrease, kFixed, true, "x", false},
+    {kFixed, kCrease, false, "", true},    {kFixed, kCrease, true, "y", false},
+    {kFixed, kFixed, false, "", true},     {kFixed, kFixed, true, "", false},
+};
+
+std::string role_name(LengthRole r) { return r == kFree ? "free" : r == kCrease ? "crease" : "fixed"; }
+
+TEST(LengthRules, CollapseAttemptsFollowTheRolesTable) {
+  ASSERT_EQ(kRoleTable.size(), 18U);  // every ordered pair of the three roles, on and off a crease edge
+  for (const RoleRow& row : kRoleTable) {
+    SCOPED_TRACE(role_name(row.x) + ", " + role_name(row.y) + (row.crease_edge ? ", crease edge" : ", flat edge"));
+    const CollapseAttempts attempts = collapse_attempts(row.x, row.y, row.crease_edge);
+    ASSERT_EQ(attempts.count, row.removed.size());
+    for (std::size_t i = 0; i < attempts.count; ++i) EXPECT_EQ(attempts.removes_x[i], row.removed[i] == 'x') << i;
+  }
+}
+
+TEST(LengthRules, NoCollapseEverRemovesAFixedVertexOrACreaseVertexOffACreaseEdge) {
+  // The promises of 5.6 that the table makes, checked over every row without the table: a fixed vertex
+  // is never the removed one, a crease vertex only on a crease edge of the mesh and into a feature.
+  for (const LengthRole x : {kFree, kCrease, kFixed}) {
+    for (const LengthRole y : {kFree, kCrease, kFixed}) {
+      for (const bool crease_edge : {false, true}) {
+        const CollapseAttempts attempts = collapse_attempts(x, y, crease_edge);
+        ASSERT_LE(attempts.count, 2U);
+        for (std::size_t i = 0; i < attempts.count; ++i) {
+          const LengthRole removed = attempts.removes_x[i] ? x : y;
+          const LengthRole survivor = attempts.removes_x[i] ? y : x;
+          EXPECT_NE(removed, kFixed);
+          if (removed == kCrease) {
+            EXPECT_TRUE(crease_edge);
+            EXPECT_NE(survivor, kFree);
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(LengthRules, SplitAllowedFollowsTheRolesTable) {
+  for (const RoleRow& row : kRoleTable) {
+    SCOPED_TRACE(role_name(row.x) + ", " + role_name(row.y) + (row.crease_edge ? ", crease edge" : ", flat edge"));
+    EXPECT_EQ(split_allowed(row.x, row.y, row.crease_edge), row.split);
+  }
+}
+
+// Two faces on the edge x = (0, 0, 0), y = (1, 0, 0): (x, y, o1) with o1 = (0, 1, 0) faces +z; the other,
+// (y, x, o2), faces +y for o2 = (0, 0, 1) (a right angle), +z for o2 = (0, -1, 0) (flat) and -z for
+// o2 = (0.5, 1, 0) (folded back onto the first). Every normal is an axis vector, so the dot products 0, 1
+// and -1 are exact.
+//
+//   right angle (seen along -x)       flat (from +z)         folded back (from +z)
+//      o2                                o1                     o1  o2
+//      |                                 |                      |  /
+//      x---- o1                          x----y                 x----y
+//                                        |
+//                                        o2
+TEST(LengthRules, CreaseEdgeOfTheMeshComparesTheTwoFaceNormalsWithTheRigidity) {
+  std::vector<Vec3> p{{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}, {0.0, -1.0, 0.0},
+                      {0.5, 1.0, 0.0}};
+  const auto at = [&](VertexIndex v) { return p[v]; };
+  const VertexIndex x = 0, y = 1, o1 = 2, right = 3, flat = 4, folded = 5;
+  ASSERT_EQ(face_normal(Triangle{x, y, o1}, at), (Vec3{0.0, 0.0, 1.0}));
+  ASSERT_EQ(face_normal(Triangle{y, x, right}, at), (Vec3{0.0, 1.0, 0.0}));
+  ASSERT_EQ(face_normal(Triangle{y, x, flat}, at), (Vec3{0.0, 0.0, 1.0}));
+  ASSERT_EQ(face_normal(Triangle{y, x, folded}, at), (Vec3{0.0, 0.0, -1.0}));
+  // The default rigidity 0.15: a right angle is a crease edge, a flat pair is not.
+  EXPECT_TRUE(is_crease_edge(x, y, o1, right, at, 0.15));
+  EXPECT_FALSE(is_crease_edge(x, y, o1, flat, at, 0.15));
+  EXPECT_TRUE(is_crease_edge(x, y, o1, folded, at, 0.15));
+  // The threshold is strict (dot < r): at r equal to the dot product, not a crease edge; just above, one.
+  EXPECT_FALSE(is_crease_edge(x, y, o1, right, at, 0.0));
+  EXPECT_TRUE(is_crease_edge(x, y, o1, right, at, std::numeric_limits<double>::denorm_min()));
+  EXPECT_FALSE(is_crease_edge(x, y, o1, flat, at, 1.0));
+  EXPECT_TRUE(is_crease_edge(x, y, o1, flat, at, std::nextafter(1.0, 2.0)));
+  EXPECT_FALSE(is_crease_edge(x, y, o1, folded, at, -1.0));
+  EXPECT_TRUE(is_crease_edge(x, y, o1, folded, at, std::nextafter(-1.0, 0.0)));
+  // The same edge seen from its other end (y, x, with the faces swapped) gives the same answer: the
+  // faces' normals come from their canonical corners, whichever way the edge is named.
+  for (const double r : {0.0, 0.15, 1.0}) {
+    for (const VertexIndex o2 : {right, flat, folded}) {
+      EXPECT_EQ(is_crease_edge(y, x, o2, o1, at, r), is_crease_edge(x, y, o1, o2, at, r)) << r << " " << o2;
+    }
+  }
+  // Current positions, not the ones the faces had before: lifting o2 out of the plane makes the flat pair
+  // a right angle.
+  p[flat] = {0.0, 0.0, 1.0};
+  EXPECT_TRUE(is_crease_edge(x, y, o1, flat, at, 0.15));
 }
 
 }  // namespace

@@ -8,11 +8,14 @@
 // a valid 5-6-7 mesh of the same Euler characteristic; enhancement then moves every vertex to the
 // same bits, with the same guard decisions, crease vertices sliding (generated meshes, boxes whose edge
 // vertices are all crease vertices, and CGAL's CAD meshes anchor, joint and u), the length pass's
-// collapses and splits (on by default and in half the generated options) the same on both sides.
+// collapses and splits (on by default and in half the generated options) the same on both sides, also
+// where it collapses crease vertices and free vertices into features (boxes crowded with crease vertices,
+// closed meshes at rigidity 0.9), with fixed vertices kept bitwise.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
+#include <cstdio>
 #include <iostream>
 #include <limits>
 
@@ -157,12 +160,14 @@ TEST(OptimizedDecimation, RejectsValencesOutside567) {
 
 struct Enhanced {
   EnhanceResult report;
-  std::size_t slid = 0;  // crease vertices away from their input positions afterwards
+  std::size_t slid = 0;              // crease vertices away from their input positions afterwards
+  std::size_t creases_removed = 0;   // crease vertices live after decimation and gone after enhancement
 };
 
 // Decimates s.mesh on both sides (the pipeline's vertex numbering, tombstones kept), enhances both over
-// s.input at rigidity 0.15 with `options`; returns the first difference. *out gets the optimized side's.
-std::string compare_enhancement(const Setup& s, const EnhanceOptions& options, Enhanced* out) {
+// s.input at `rigidity` (0.15 unless given) with `options`; returns the first difference. *out gets the
+// optimized side's.
+std::string compare_enhancement(const Setup& s, const EnhanceOptions& options, Enhanced* out, double rigidity = 0.15) {
   reference::Mesh ref = reference::to_openmesh(s.mesh);
   reference::DecimateOptions ro;
   ro.target_faces = s.target;
@@ -180,16 +185,30 @@ std::string compare_enhancement(const Setup& s, const EnhanceOptions& options, E
   oo.regularity_weight = s.regularity;
   decimate(opt, oo);
 
-  const InputSurface surface(s.input, 0.15);
+  const InputSurface surface(s.input, rigidity);
+  std::vector<bool> live_before(opt.vertex_slots());
+  for (Index v = 0; v < opt.vertex_slots(); ++v) live_before[v] = opt.vertex_live(v);
   const EnhanceResult rr = reference::enhance(ref, surface, options);
   const EnhanceResult orr = enhance(opt, surface, options);
   if (auto d = verify::first_difference(opt.to_soup(), reference::to_soup(ref)); !d.empty()) return d;
   if (orr != rr) return "enhancement report differs";
   out->report = orr;
   out->slid = 0;
-  for (Index v = 0; v < opt.vertex_slots() && v < s.input.positions.size(); ++v) {
-    if (opt.vertex_live(v) && surface.creases()[v] && opt.position(v) != s.input.positions[v]) ++out->slid;
+  out->creases_removed = 0;
+  for (Index v = 0; v < live_before.size() && v < s.input.positions.size(); ++v) {
+    if (!live_before[v] || !surface.features()[v]) continue;
+    // ALGORITHM.md 5.6 on the optimized side: a fixed vertex stays, bitwise where it was; a crease vertex
+    // stays or is collapsed (which the reference tests hold to its slide domain and to the collapses).
+    if (!surface.creases()[v]) {
+      if (!opt.vertex_live(v)) return "fixed vertex " + std::to_string(v) + " deleted";
+      if (opt.position(v) != s.input.positions[v]) return "fixed vertex " + std::to_string(v) + " moved";
+    } else if (!opt.vertex_live(v)) {
+      ++out->creases_removed;
+    } else if (opt.position(v) != s.input.positions[v]) {
+      ++out->slid;
+    }
   }
+  if (out->creases_removed > orr.collapses) return "more crease vertices gone than collapses";
   return {};
 }
 
@@ -223,8 +242,45 @@ RC_GTEST_PROP(OptimizedEnhancement, MatchesReferenceOnSharpBoxes, ()) {
   Enhanced enhanced;
   RC_ASSERT(compare_enhancement(s, random_enhance_options(), &enhanced) == "");
   RC_CLASSIFY(enhanced.slid > 0, "crease vertices slid");
+  RC_CLASSIFY(enhanced.creases_removed > 0, "a crease vertex collapsed");
   RC_CLASSIFY(enhanced.report.collapses > 0, "some short edge collapsed");
   RC_CLASSIFY(enhanced.report.splits > 0, "some long edge split");
+}
+
+// The length pass's feature operations (ALGORITHM.md 5.5.0: a free vertex collapsed into a feature, a
+// crease vertex into a feature along a crease edge of the mesh, splits between two features off a crease)
+// where they happen most: boxes whose long edges are crowded with crease vertices (rigidity 0.15) and
+// generated closed meshes at rigidity 0.9, with the features pinned and the default enhancement (the
+// length pass on), the same bits and the same EnhanceResult on both sides. Over the default run's 100
+// cases of the boxes a crease vertex is collapsed in at least 7% (the reference's own test measures the
+// share; verify/reference/enhance_test.cpp).
+TEST(OptimizedEnhancement, MatchesReferenceWhereFeaturesCollapse) {
+  for (const bool boxes : {true, false}) {
+    std::size_t cases = 0;
+    std::size_t creases_removed = 0;
+    const bool passed = rc::check(boxes ? "crowded crease boxes" : "closed meshes at rigidity 0.9", [&] {
+      const double rigidity = boxes ? 0.15 : 0.9;
+      optimized::Setup s;  // qualified: inside a TEST, Setup is gtest's trap for a misspelt SetUp
+      s.input = boxes ? *verify::crowded_crease_box() : *rc::gen::resize(verify::property_size(15), verify::closed_mesh());
+      s.mesh = converted(s.input);
+      s.target = s.input.triangles.size();
+      s.pinned = feature_vertices(s.input, rigidity);
+      RC_ASSERT(compare_decimation(s, false) == "");
+      Enhanced enhanced;
+      RC_ASSERT(compare_enhancement(s, {}, &enhanced, rigidity) == "");
+      ++cases;
+      creases_removed += enhanced.creases_removed > 0 ? 1U : 0U;
+      RC_CLASSIFY(enhanced.creases_removed > 0, "a crease vertex collapsed");
+      RC_CLASSIFY(enhanced.report.collapses > 0, "some short edge collapsed");
+      RC_CLASSIFY(enhanced.report.splits > 0, "some long edge split");
+    });
+    EXPECT_TRUE(passed);
+    ASSERT_GT(cases, 0U);
+    const double share = 100.0 * static_cast<double>(creases_removed) / static_cast<double>(cases);
+    std::printf("%s: a crease vertex collapsed in %.0f%% of %zu cases\n", boxes ? "crowded crease boxes" : "closed meshes at 0.9",
+                share, cases);
+    if (boxes) EXPECT_GE(share, 7.0);
+  }
 }
 
 // verify/support/folded_quad: the one fold only a repair flip takes out, on both sides with no vertex

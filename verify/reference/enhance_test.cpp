@@ -1,8 +1,11 @@
 // Geometry enhancement: flips change the connectivity and keep the vertex set and the face count;
 // the length pass's collapses and splits change both, by one vertex and two faces each, within the
 // face band; all keep the genus and every valence in 5..7. Fixed feature vertices stay where they are
-// and crease vertices on their two input crease edges (known answers on a box with unequally spaced edge
-// vertices, properties on generated meshes and random boxes), afterwards every vertex lies on the input
+// and crease vertices on their two input crease edges unless a length-pass collapse removed them (known
+// answers on a box with unequally spaced edge vertices, properties on generated meshes and random boxes);
+// the length pass's roles (5.5.0: which vertex a collapse may remove into which, which edges may be
+// split) are checked one operation at a time, and its feature collapses shown to happen in a stated
+// share of pipeline runs on sharp creases; afterwards every vertex lies on the input
 // surface (checked by brute force over all input triangles), the guard keeps every face from collapsing,
 // and no flip pass or iteration adds a face reversed against the input's normals. The pipeline
 // properties run the whole reference pipeline (conversion, pinned decimation, enhancement); without the
@@ -14,6 +17,8 @@
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -32,11 +37,17 @@
 #include "core/metrics/triangle_bvh.hpp"
 #include "core/numeric/closest_point.hpp"
 #include "core/numeric/face_geometry.hpp"
+#include "core/numeric/star_landing.hpp"
+#include "core/numeric/surface_normals.hpp"
+#include "core/phases/input_surface.hpp"
+#include "core/phases/inversion_check.hpp"
+#include "core/phases/length_rules.hpp"
 #include "core/phases/relaxation.hpp"
 #include "core/validate.hpp"
 #include "reference/convert.hpp"
 #include "reference/decimate.hpp"
 #include "reference/enhance.hpp"
+#include "reference/length_pass.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
 #include "verify/support/folded_quad.hpp"
 #include "verify/support/inverted_faces.hpp"
@@ -141,14 +152,19 @@ MeshState state_of(const Mesh& mesh) {
 //! set changes only by the splits' appended vertices and the collapses' removed ones, each changing the
 //! face count by two, so the Euler characteristic is kept and the face count stays within the band of
 //! 5.5.0 around the count at the start; the face list changes only when something flipped, split or
-//! collapsed; a 5-6-7 mesh stays 5-6-7; every feature vertex stays, the fixed ones unmoved and the crease
-//! ones on their slide domains; a face that is degenerate afterwards was there, degenerate, before (every
-//! face a move, a flip or a length-pass operation touches is tested not to be); and every other vertex
-//! lies on the input surface unless the guard refused all its moves, which leaves it where it was or,
-//! after a collapse placed it at the removed vertex's position, where that one was.
-//! (validate() of `after` is checked by the callers.) Returns how many vertices were left off the surface.
+//! collapsed; a 5-6-7 mesh stays 5-6-7; no vertex added is a feature (each is appended past the slots,
+//! so it is no input vertex); every fixed vertex stays, bitwise unmoved; every crease vertex either stays
+//! on its slide domain or is gone, and then it is one of the vertices removed, which the collapses bound;
+//! fixed_vertices and sliding_vertices count the live fixed and crease vertices at the start; a face that
+//! is degenerate afterwards was there, degenerate, before (every face a move, a flip or a length-pass
+//! operation touches is tested not to be); and every other vertex lies on the input surface unless the
+//! guard refused all its moves, which leaves it where it was or, after a collapse placed it at the removed
+//! vertex's position, where that one was. (validate() of `after` is checked by the callers.) Returns how
+//! many vertices were left off the surface; `creases_removed`, when given, gets how many crease vertices
+//! are gone.
 std::size_t check_enhanced(const MeshState& before, const MeshState& after, const TriangleSoup& input,
-                           const std::vector<bool>& feature, const Creases& crease, const EnhanceResult& result) {
+                           const std::vector<bool>& feature, const Creases& crease, const EnhanceResult& result,
+                           std::size_t* creases_removed = nullptr) {
   std::map<VertexIndex, std::size_t> was;  // handle -> soup vertex before
   for (std::size_t k = 0; k < before.handle.size(); ++k) was[before.handle[k]] = k;
   const std::set<VertexIndex> is(after.handle.begin(), after.handle.end());
@@ -157,6 +173,7 @@ std::size_t check_enhanced(const MeshState& before, const MeshState& after, cons
     if (was.contains(h)) continue;
     RC_ASSERT(h >= before.slots);
     RC_ASSERT(h < before.slots + result.splits);
+    RC_ASSERT(h >= feature.size() || !feature[h]);
     ++added;
   }
   std::vector<Vec3> removed_at;  // where the vertices that were removed were before
@@ -178,9 +195,25 @@ std::size_t check_enhanced(const MeshState& before, const MeshState& after, cons
   }
   if (is_567(before.soup)) RC_ASSERT(is_567(after.soup));
 
+  // Fixed vertices are never deleted; a crease vertex may be, by a collapse (so it is among removed_at,
+  // which the collapses bound, above). The counts are of the features live at the start.
+  std::size_t fixed_at_start = 0;
+  std::size_t creases_at_start = 0;
+  std::size_t creases_gone = 0;
   for (const VertexIndex h : before.handle) {
-    if (h < feature.size() && feature[h]) RC_ASSERT(is.contains(h));
+    if (h >= feature.size() || !feature[h]) continue;
+    if (crease[h]) {
+      ++creases_at_start;
+      if (!is.contains(h)) ++creases_gone;
+    } else {
+      ++fixed_at_start;
+      RC_ASSERT(is.contains(h));
+    }
   }
+  RC_ASSERT(result.fixed_vertices == fixed_at_start);
+  RC_ASSERT(result.sliding_vertices == creases_at_start);
+  RC_ASSERT(creases_gone <= result.collapses);
+  if (creases_removed != nullptr) *creases_removed = creases_gone;
   // Soup vertex order follows the handles, so a face's smallest soup index is its smallest handle and
   // a face in handles keeps its canonical rotation.
   const auto in_handles = [](const MeshState& state, const Triangle& t) {
@@ -690,6 +723,7 @@ EnhanceResult check_with_length_pass(const PipelineStart& start) {
   EnhanceResult result;
   std::size_t collapses = 0;
   std::size_t splits = 0;
+  std::set<VertexIndex> gone;  // the vertices at the start that are gone after k - 1 iterations
   for (int k = 1; k <= EnhanceOptions{}.iterations; ++k) {
     Mesh mesh = start.decimated;
     EnhanceOptions options;
@@ -703,11 +737,25 @@ EnhanceResult check_with_length_pass(const PipelineStart& start) {
     // The first k iterations of this run are those of the run of k + 1.
     RC_ASSERT(result.collapses >= collapses);
     RC_ASSERT(result.splits >= splits);
+    // A vertex once removed never comes back (a split appends a new slot), and each one removed in
+    // iteration k, a crease vertex as any other, is one of that iteration's collapses.
+    const std::set<VertexIndex> live(after.handle.begin(), after.handle.end());
+    std::set<VertexIndex> gone_now;
+    for (const VertexIndex h : start.before.handle) {
+      if (!live.contains(h)) gone_now.insert(h);
+    }
+    RC_ASSERT(std::includes(gone_now.begin(), gone_now.end(), gone.begin(), gone.end()));
+    RC_ASSERT(gone_now.size() - gone.size() <= result.collapses - collapses);
+    gone = std::move(gone_now);
     collapses = result.collapses;
     splits = result.splits;
   }
+  const bool crease_gone = std::any_of(gone.begin(), gone.end(), [&](VertexIndex h) {
+    return h < start.feature.size() && start.feature[h];
+  });
   RC_CLASSIFY(result.collapses > 0, "collapsed a short edge");
   RC_CLASSIFY(result.splits > 0, "split a long edge");
+  RC_CLASSIFY(crease_gone, "collapsed a crease vertex");
   return result;
 }
 
@@ -756,6 +804,353 @@ RC_GTEST_PROP(Enhance, WholePipelineOnAnyMeshesStaysValid, ()) {
   const EnhanceResult result = check_pipeline(*rc::gen::resize(25, verify::any_mesh()));
   RC_CLASSIFY(result.rejected_moves > 0, "guard refused a move");
   RC_CLASSIFY(result.flips > 0, "flipped");
+}
+
+// The new roles of 5.5.0 at work, each operation seen on its own. A length pass whose face band allows
+// only one collapse (min_faces two below the live faces, no split) or only one split performs the first
+// operation that passes, on the mesh as it is, so the mesh before and after show exactly what it did:
+// the removed vertex and its survivor (the vertex that took its place in its faces), or the edge split
+// (the vertex pair that stopped being an edge and whose landed midpoint the new vertex is at). Each is
+// held to the roles' table of ALGORITHM.md 5.5.0, written out here: a fixed vertex is never removed; a
+// crease vertex only into a feature vertex along a crease edge of the mesh (the dot product of its two
+// faces' unit normals below the rigidity); a free vertex into its larger free neighbour or into a
+// feature; a feature survivor keeps its position and correspondence bit for bit and no other vertex
+// moves; no edge with exactly one feature endpoint is split, one between two features only off a crease
+// edge of the mesh; and the mesh stays valid, 5-6-7 and of its Euler characteristic, with no more
+// inverted faces than before.
+
+LengthRole role_of(VertexIndex v, const InputSurface& surface) {
+  if (v >= surface.features().size() || !surface.features()[v]) return LengthRole::kFree;
+  return surface.creases()[v] ? LengthRole::kCrease : LengthRole::kFixed;
+}
+
+bool same_bits(const Vec3& a, const Vec3& b) {
+  return std::bit_cast<std::array<std::uint64_t, 3>>(a) == std::bit_cast<std::array<std::uint64_t, 3>>(b);
+}
+
+//! A mesh by vertex handle: positions of the live vertices, the faces (canonical rotation) as directed
+//! edges, each to the third corner of its face.
+struct Snapshot {
+  std::map<VertexIndex, Vec3> at;
+  std::map<std::pair<VertexIndex, VertexIndex>, VertexIndex> third;
+  std::size_t slots = 0;
+  TriangleSoup soup;
+  bool edge(VertexIndex a, VertexIndex b) const { return third.contains({a, b}); }
+  std::set<Triangle> faces() const {
+    std::set<Triangle> out;
+    for (const auto& [e, c] : third) {
+      if (e.first < e.second && e.first < c) out.insert({e.first, e.second, c});
+    }
+    return out;
+  }
+  std::set<VertexIndex> ring(VertexIndex v) const {
+    std::set<VertexIndex> out;
+    for (const auto& [e, c] : third) {
+      if (e.first == v) out.insert(e.second);
+    }
+    return out;
+  }
+  //! Whether (a, b) is a crease edge of this mesh: its two faces' unit normals, canonical corners.
+  bool crease_edge(VertexIndex a, VertexIndex b, double rigidity) const {
+    const auto normal = [&](Triangle t) {
+      std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+      return numeric::unit_normal(at.at(t[0]), at.at(t[1]), at.at(t[2]));
+    };
+    return dot(normal({a, b, third.at({a, b})}), normal({b, a, third.at({b, a})})) < rigidity;
+  }
+};
+
+Snapshot snapshot(const Mesh& mesh) {
+  const MeshState state = state_of(mesh);
+  Snapshot s;
+  s.slots = state.slots;
+  s.soup = state.soup;
+  for (std::size_t k = 0; k < state.handle.size(); ++k) s.at[state.handle[k]] = state.soup.positions[k];
+  for (const Triangle& t : state.soup.triangles) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      s.third[{state.handle[t[k]], state.handle[t[(k + 1) % 3]]}] = state.handle[t[(k + 2) % 3]];
+    }
+  }
+  return s;
+}
+
+struct ProbeCounts {
+  std::size_t free_into_free = 0;
+  std::size_t free_into_feature = 0;
+  std::size_t crease_into_feature = 0;
+  std::size_t free_splits = 0;
+  std::size_t feature_splits = 0;
+};
+
+//! What a length pass needs, set up as enhance() sets it up before its first iteration (5.4, 5.5.0).
+struct PassState {
+  const InputSurface& surface;
+  std::vector<Vec3> normals;
+  InversionCheck inversion;
+  LengthTargets targets;
+  std::vector<VertexIndex> correspondence;
+  std::size_t live_faces = 0;
+
+  PassState(const Mesh& mesh, const InputSurface& s)
+      : surface(s), normals(numeric::vertex_normals(s.stars())), inversion(s), correspondence(mesh.n_vertices(), 0) {
+    for (const auto v : mesh.vertices()) {
+      const auto i = static_cast<VertexIndex>(v.idx());
+      correspondence[i] =
+          role_of(i, s) != LengthRole::kFree ? i : numeric::land_near(s.stars(), to_vec3(mesh.point(v))).corner;
+    }
+    for ([[maybe_unused]] const auto f : mesh.faces()) ++live_faces;
+    targets = length_targets(s.area(), live_faces);
+  }
+};
+
+//! One pass allowed a single collapse (`collapse`) or a single split; checks what it did, counts it in
+//! `counts` and returns whether it did anything.
+bool probe_one_operation(Mesh& mesh, PassState& pass, bool collapse, const TriangleSoup& input, ProbeCounts& counts) {
+  const Snapshot before = snapshot(mesh);
+  const std::vector<VertexIndex> correspondence_before = pass.correspondence;
+  const std::size_t inverted_before = verify::inverted_faces_by_brute_force(before.soup, input);
+  LengthTargets band = pass.targets;
+  if (collapse) {
+    band.min_faces = pass.live_faces - 3;  // one collapse leaves live_faces - 2 < min_faces + 2
+    band.max_faces = 0;
+  } else {
+    band.min_faces = pass.live_faces + 10;
+    band.max_faces = pass.live_faces + 2;  // one split leaves live_faces + 2 > max_faces - 2
+  }
+  EnhanceResult result;
+  length_pass(mesh, pass.surface, pass.normals, pass.inversion, band, pass.correspondence, pass.live_faces, result);
+  const Snapshot after = snapshot(mesh);
+  RC_ASSERT(result.collapses + result.splits <= 1U);
+  RC_ASSERT((collapse ? result.splits : result.collapses) == 0U);
+  if (result.collapses + result.splits == 0) {
+    RC_ASSERT(after.slots == before.slots);
+    RC_ASSERT(after.third == before.third);
+    RC_ASSERT(pass.correspondence == correspondence_before);
+    for (const auto& [v, p] : before.at) RC_ASSERT(same_bits(after.at.at(v), p));
+    return false;
+  }
+  RC_ASSERT(validate(after.soup).valid);
+  RC_ASSERT(is_567(after.soup));
+  RC_ASSERT(verify::euler_characteristic(after.soup) == verify::euler_characteristic(before.soup));
+  RC_ASSERT(verify::inverted_faces_by_brute_force(after.soup, input) <= inverted_before);
+  const std::size_t face_count = collapse ? before.soup.triangles.size() - 2 : before.soup.triangles.size() + 2;
+  RC_ASSERT(after.soup.triangles.size() == face_count);
+  const double rigidity = pass.surface.rigidity();
+  // Every vertex but the one an operation places keeps its position and correspondence bit for bit.
+  const auto others_unchanged = [&](VertexIndex placed) {
+    for (const auto& [v, p] : after.at) {
+      if (v == placed || !before.at.contains(v)) continue;
+      RC_ASSERT(same_bits(p, before.at.at(v)));
+      RC_ASSERT(pass.correspondence[v] == correspondence_before[v]);
+    }
+  };
+  if (collapse) {
+    RC_ASSERT(after.slots == before.slots);
+    std::vector<VertexIndex> gone;
+    for (const auto& [v, p] : before.at) {
+      if (!after.at.contains(v)) gone.push_back(v);
+    }
+    RC_ASSERT(gone.size() == 1U);
+    const VertexIndex x = gone[0];
+    // The survivor s took x's place: the faces afterwards are those before with the two on (x, s) gone and
+    // x replaced by s in the others, or that with one spoke (s, w) flipped (two faces out, two in). A
+    // collapse into s with a spoke flip can make the faces that a plain collapse into another neighbour
+    // makes, so the faces alone may leave two candidates; the collapse keeps the rules when one of them,
+    // with the positions, does.
+    const std::set<Triangle> faces_after = after.faces();
+    const LengthRole removed = role_of(x, pass.surface);
+    RC_ASSERT(removed != LengthRole::kFixed);
+    std::vector<LengthRole> consistent;  // the roles of the candidates that keep the rules
+    for (const VertexIndex s : before.ring(x)) {
+      std::set<Triangle> collapsed;
+      for (Triangle t : before.faces()) {
+        const bool has_x = std::find(t.begin(), t.end(), x) != t.end();
+        if (has_x && std::find(t.begin(), t.end(), s) != t.end()) continue;
+        std::replace(t.begin(), t.end(), x, s);
+        std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+        collapsed.insert(t);
+      }
+      std::vector<Triangle> differ;
+      std::set_symmetric_difference(collapsed.begin(), collapsed.end(), faces_after.begin(), faces_after.end(),
+                                    std::back_inserter(differ));
+      if (!differ.empty() && differ.size() != 4) continue;
+      const LengthRole survivor = role_of(s, pass.surface);
+      bool keeps = norm(before.at.at(s) - before.at.at(x)) < pass.targets.shortest;
+      if (removed == LengthRole::kCrease) {
+        keeps = keeps && survivor != LengthRole::kFree && before.crease_edge(x, s, rigidity);
+      } else if (survivor == LengthRole::kFree) {
+        keeps = keeps && x < s;  // neither a feature: the smaller into the larger
+      }
+      if (survivor != LengthRole::kFree) {
+        keeps = keeps && same_bits(after.at.at(s), before.at.at(s)) && pass.correspondence[s] == correspondence_before[s];
+      }
+      for (const auto& [v, p] : after.at) {
+        if (v != s && !(same_bits(p, before.at.at(v)) && pass.correspondence[v] == correspondence_before[v])) keeps = false;
+      }
+      if (keeps) consistent.push_back(survivor);
+    }
+    RC_ASSERT(!consistent.empty());
+    const bool into_feature = std::none_of(consistent.begin(), consistent.end(),
+                                           [](LengthRole r) { return r == LengthRole::kFree; });
+    const bool into_free = std::all_of(consistent.begin(), consistent.end(),
+                                       [](LengthRole r) { return r == LengthRole::kFree; });
+    if (removed == LengthRole::kCrease) {
+      ++counts.crease_into_feature;
+    } else if (into_feature) {
+      ++counts.free_into_feature;
+    } else if (into_free) {
+      ++counts.free_into_free;
+    }
+    return true;
+  }
+  RC_ASSERT(after.slots == before.slots + 1);
+  const auto n = static_cast<VertexIndex>(before.slots);
+  RC_ASSERT(after.at.contains(n));
+  RC_ASSERT(role_of(n, pass.surface) == LengthRole::kFree);
+  for (const auto& [v, p] : before.at) RC_ASSERT(after.at.contains(v));
+  others_unchanged(n);
+  // The edge split: a pair (a, b) of n's neighbours that was an edge and is not one now, with n at its
+  // landed midpoint, and the faces afterwards those before with the two on (a, b) replaced by the four
+  // split faces and one flip (two faces out, two in). When n's landing is clamped to a star's rim, the
+  // link edge its flip took away can have the same landed midpoint and the faces of the other reading
+  // (split it, flip the first); the split keeps the rules when one reading does.
+  const std::set<Triangle> faces_after = after.faces();
+  const std::set<VertexIndex> ring = after.ring(n);
+  std::vector<bool> consistent_free;  // per reading that keeps the rules: whether its endpoints are free
+  for (const VertexIndex a : ring) {
+    for (const VertexIndex b : ring) {
+      if (a >= b || !before.edge(a, b) || after.edge(a, b)) continue;
+      const numeric::StarLanding m = land_midpoint(pass.surface.stars(), before.at.at(a), correspondence_before[a],
+                                                   before.at.at(b), correspondence_before[b]);
+      if (!same_bits(m.point, after.at.at(n)) || m.corner != pass.correspondence[n]) continue;
+      const VertexIndex c = before.third.at({a, b});
+      const VertexIndex d = before.third.at({b, a});
+      std::set<Triangle> split = before.faces();
+      for (Triangle t : {Triangle{a, b, c}, Triangle{b, a, d}}) {
+        std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+        split.erase(t);
+      }
+      for (Triangle t : {Triangle{a, n, c}, Triangle{n, b, c}, Triangle{b, n, d}, Triangle{n, a, d}}) {
+        std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+        split.insert(t);
+      }
+      std::vector<Triangle> differ;
+      std::set_symmetric_difference(split.begin(), split.end(), faces_after.begin(), faces_after.end(),
+                                    std::back_inserter(differ));
+      if (differ.size() != 4) continue;
+      const bool a_free = role_of(a, pass.surface) == LengthRole::kFree;
+      const bool b_free = role_of(b, pass.surface) == LengthRole::kFree;
+      const bool keeps = norm(before.at.at(b) - before.at.at(a)) > pass.targets.longest && a_free == b_free &&
+                         (a_free || !before.crease_edge(a, b, rigidity));
+      if (keeps) consistent_free.push_back(a_free);
+    }
+  }
+  RC_ASSERT(!consistent_free.empty());
+  if (std::all_of(consistent_free.begin(), consistent_free.end(), [](bool f) { return f; })) ++counts.free_splits;
+  if (std::none_of(consistent_free.begin(), consistent_free.end(), [](bool f) { return f; })) ++counts.feature_splits;
+  return true;
+}
+
+//! Up to `steps` single collapses, then up to `steps` single splits, from `mesh` as enhancement starts.
+ProbeCounts probe_length_pass(const Mesh& start, const InputSurface& surface, const TriangleSoup& input, int steps) {
+  Mesh mesh = start;
+  PassState pass(mesh, surface);
+  ProbeCounts counts;
+  for (int i = 0; i < steps && probe_one_operation(mesh, pass, true, input, counts); ++i) {
+  }
+  for (int i = 0; i < steps && probe_one_operation(mesh, pass, false, input, counts); ++i) {
+  }
+  return counts;
+}
+
+//! The pipeline to enhancement's start on `input` (conversion, decimation to the input's face count with
+//! the features pinned), as check_pipeline runs it.
+Mesh decimated_for_enhancement(const TriangleSoup& input, const InputSurface& surface) {
+  Mesh mesh = to_openmesh(input);
+  convert_to_567(mesh);
+  DecimateOptions decimate_options;
+  decimate_options.target_faces = input.triangles.size();
+  decimate_options.pinned = surface.features();
+  decimate_options.surface = &surface;
+  decimate(mesh, decimate_options);
+  return mesh;
+}
+
+RC_GTEST_PROP(Enhance, LengthPassRolesOneOperationAtATime, ()) {
+  const TriangleSoup input = *rc::gen::oneOf(verify::sharp_box(), verify::crowded_crease_box(),
+                                             rc::gen::resize(25, verify::any_mesh()));
+  const InputSurface surface(input, *rc::gen::element(0.15, 0.5, 0.9));
+  const Mesh mesh = decimated_for_enhancement(input, surface);
+  RC_ASSERT(validate(to_soup(mesh)).valid);
+  const ProbeCounts counts = probe_length_pass(mesh, surface, input, 40);
+  RC_CLASSIFY(counts.free_into_free > 0, "free into free");
+  RC_CLASSIFY(counts.free_into_feature > 0, "free into a feature");
+  RC_CLASSIFY(counts.crease_into_feature > 0, "crease vertex into a feature");
+  RC_CLASSIFY(counts.free_splits > 0, "split between free vertices");
+  RC_CLASSIFY(counts.feature_splits > 0, "split between features");
+}
+
+// The theorem with the new operations running, through the whole reference pipeline (conversion,
+// decimation with the features pinned, the default enhancement): the promises of 5.6 (check_enhanced:
+// fixed vertices bitwise unmoved, crease vertices on their slide domains or collapsed, the vertex and face
+// counts, the Euler characteristic; every valence in 5..7, validity, no new inverted face), and the new
+// operations do happen. Two families, 100 cases each (1000 in the soak): boxes whose long edges are crowded
+// with crease vertices (rigidity 0.15), where enhancement removes a crease vertex in at least 7% of the
+// cases (measured 14-17% over 300 cases of seeds 567 and 1234), and generated closed meshes at rigidity
+// 0.9 (every vertex whose faces bend by more than about 26 degrees is a feature), where the first length
+// pass taken one operation at a time collapses a free vertex into a feature in at least 5% (measured
+// 10-11%). The collapses need 5-5 or 5-6 edges (or a spoke flip) and shape-keeping faces, so most short
+// edges at features stay; the shares printed are those of the run.
+struct Shares {
+  std::size_t cases = 0, crease_removed = 0, free_into_feature = 0, crease_into_feature = 0, feature_splits = 0;
+  double share(std::size_t k) const { return 100.0 * static_cast<double>(k) / static_cast<double>(cases); }
+};
+
+Shares run_pipeline_with_length_pass(const rc::Gen<TriangleSoup>& inputs, double rigidity, const char* name) {
+  Shares shares;
+  const bool passed = rc::check(name, [&] {
+    const TriangleSoup input = *inputs;
+    const InputSurface surface(input, rigidity);
+    const Creases crease = creases_by_brute_force(input, rigidity);
+    const Mesh decimated = decimated_for_enhancement(input, surface);
+    const MeshState before = state_of(decimated);
+    RC_ASSERT(validate(before.soup).valid);
+    Mesh mesh = decimated;
+    const EnhanceResult result = enhance(mesh, surface, {});
+    const MeshState after = state_of(mesh);
+    RC_ASSERT(validate(after.soup).valid);
+    if (is_567(before.soup)) RC_ASSERT(is_567(after.soup));
+    std::size_t removed = 0;
+    RC_ASSERT(check_enhanced(before, after, input, surface.features(), crease, result, &removed) == 0U);
+    RC_ASSERT(verify::inverted_faces_by_brute_force(after.soup, input) <=
+              verify::inverted_faces_by_brute_force(before.soup, input));
+    const ProbeCounts counts = probe_length_pass(decimated, surface, input, 200);
+    ++shares.cases;
+    shares.crease_removed += removed > 0 ? 1U : 0U;
+    shares.free_into_feature += counts.free_into_feature > 0 ? 1U : 0U;
+    shares.crease_into_feature += counts.crease_into_feature > 0 ? 1U : 0U;
+    shares.feature_splits += counts.feature_splits > 0 ? 1U : 0U;
+  });
+  EXPECT_TRUE(passed);
+  std::printf("%s, %zu cases: a crease vertex removed by enhancement in %.0f%%; one operation at a time, a free "
+              "vertex collapsed into a feature in %.0f%%, a crease vertex into a feature in %.0f%%, an edge "
+              "between two features split in %.0f%%\n",
+              name, shares.cases, shares.share(shares.crease_removed), shares.share(shares.free_into_feature),
+              shares.share(shares.crease_into_feature), shares.share(shares.feature_splits));
+  return shares;
+}
+
+TEST(Enhance, LengthPassRemovesCreaseVerticesOnCrowdedCreases) {
+  const Shares shares = run_pipeline_with_length_pass(verify::crowded_crease_box(), 0.15, "crowded crease boxes");
+  ASSERT_GT(shares.cases, 0U);
+  EXPECT_GE(shares.share(shares.crease_removed), 7.0);
+}
+
+TEST(Enhance, LengthPassCollapsesFreeVerticesIntoFeatures) {
+  const Shares shares =
+      run_pipeline_with_length_pass(rc::gen::resize(25, verify::closed_mesh()), 0.9, "closed meshes at rigidity 0.9");
+  ASSERT_GT(shares.cases, 0U);
+  EXPECT_GE(shares.share(shares.free_into_feature), 5.0);
 }
 
 RC_GTEST_PROP(Enhance, ResultDependsOnVertexIndicesAndPositionsOnly, ()) {
@@ -1104,9 +1499,10 @@ TEST(Enhance, CreaseVertexMovesTowardEqualSpacingAlongItsEdgeAndCornersStay) {
 }
 
 RC_GTEST_PROP(Enhance, CreaseVerticesOfABoxStayOnTheirEdges, ()) {
-  // Enhancement alone over the box itself, at any speeds: the corners stay, every edge vertex keeps the
-  // two coordinates of its edge bit for bit and stays between its crease ends, and the faces stay valid.
-  // The length pass may collapse and split the sides' inner vertices, so vertices are found by handle.
+  // Enhancement alone over the box itself, at any speeds: the corners stay, every edge vertex that stays
+  // keeps the two coordinates of its edge bit for bit and stays between its crease ends, and the faces
+  // stay valid. The length pass may collapse and split the sides' inner vertices and collapse edge
+  // vertices into their neighbours along the edge (5.5.0), so vertices are found by handle.
   const TriangleSoup box = *verify::sharp_box();
   const Creases crease = crease_vertices(box, 0.15);
   EnhanceOptions options;
@@ -1119,12 +1515,16 @@ RC_GTEST_PROP(Enhance, CreaseVerticesOfABoxStayOnTheirEdges, ()) {
   const MeshState after = state_of(mesh);
   RC_ASSERT(validate(after.soup).valid);
   const std::vector<bool> feature = feature_vertices(box, 0.15);
-  RC_ASSERT(check_enhanced(before, after, box, feature, crease, result) == 0U);
+  std::size_t creases_removed = 0;
+  RC_ASSERT(check_enhanced(before, after, box, feature, crease, result, &creases_removed) == 0U);
   std::size_t moved = 0;
   for (std::size_t v = 0; v < box.positions.size(); ++v) {
     if (!feature[v]) continue;
     const Mesh::VertexHandle handle(static_cast<int>(v));
-    RC_ASSERT(!mesh.status(handle).deleted());
+    if (mesh.status(handle).deleted()) {
+      RC_ASSERT(crease[v].has_value());  // a corner never goes
+      continue;
+    }
     const Vec3 p = to_vec3(mesh.point(handle));
     if (!crease[v]) {
       RC_ASSERT(p == box.positions[v]);
@@ -1147,6 +1547,7 @@ RC_GTEST_PROP(Enhance, CreaseVerticesOfABoxStayOnTheirEdges, ()) {
   RC_ASSERT(result.sliding_vertices == static_cast<std::size_t>(
                                            std::count_if(crease.begin(), crease.end(), [](const auto& c) { return c; })));
   RC_CLASSIFY(moved > 0, "a crease vertex moved");
+  RC_CLASSIFY(creases_removed > 0, "a crease vertex was collapsed");
   RC_CLASSIFY(result.collapses > 0, "collapsed a short edge");
   RC_CLASSIFY(result.splits > 0, "split a long edge");
 }

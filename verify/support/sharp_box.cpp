@@ -63,4 +63,22 @@ rc::Gen<TriangleSoup> sharp_box() {
   });
 }
 
+rc::Gen<TriangleSoup> crowded_crease_box() {
+  return rc::gen::exec([] {
+    std::array<std::vector<double>, 3> coordinates;
+    const int along = *rc::gen::inRange(4, 12);
+    coordinates[0].push_back(0.0);
+    for (int i = 1; i < along; ++i) coordinates[0].push_back(coordinates[0].back() + 0.05 * *rc::gen::inRange(1, 7));
+    for (std::size_t axis = 1; axis < 3; ++axis) {
+      const int across = *rc::gen::inRange(2, 4);
+      coordinates[axis].push_back(0.0);
+      for (int i = 1; i < across; ++i) {
+        coordinates[axis].push_back(coordinates[axis].back() + 0.25 * *rc::gen::inRange(1, 9));
+      }
+    }
+    std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
+    return generate::shuffled(sharp_box(coordinates[0], coordinates[1], coordinates[2]), rng);
+  });
+}
+
 }  // namespace mesh567::verify

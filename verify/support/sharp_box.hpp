@@ -20,4 +20,10 @@ TriangleSoup sharp_box(const std::vector<double>& xs, const std::vector<double>&
 //! shuffled.
 rc::Gen<TriangleSoup> sharp_box();
 
+//! A long thin sharp_box whose four long box edges are crowded with crease vertices: 4..11 x coordinates
+//! 0.05..0.3 apart, 2..3 y and z coordinates 0.25..2 apart, so that after decimation the crease edges
+//! along x are short against the length pass's target (ALGORITHM.md 5.5.0) and its crease collapses get
+//! their chance. Vertex and face order shuffled.
+rc::Gen<TriangleSoup> crowded_crease_box();
+
 }  // namespace mesh567::verify
