@@ -53,16 +53,30 @@ double worst_cosine(std::span<const Triangle> faces, Index v, const Vec3& x, con
   return worst;
 }
 
+// Whether every face of `faces` (around v) with v at x has largest_cosine at most `limit`: the faces
+// after the first that exceeds it need not be computed.
+bool no_worse_than(std::span<const Triangle> faces, Index v, const Vec3& x, const std::vector<Vec3>& current,
+                   double limit) {
+  const auto at = [&](Index w) -> const Vec3& { return w == v ? x : current[w]; };
+  return std::all_of(faces.begin(), faces.end(), [&](const Triangle& t) {
+    return numeric::largest_cosine(at(t[0]), at(t[1]), at(t[2])) <= limit;
+  });
+}
+
 // The guard (§5.5.2): every face of `faces` (around v), with v at x and correspondence k and its other
 // corners at `current` and `correspondence`, is not degenerate, is not inverted against the input unless
 // it was, and stays upright if it was.
 bool is_safe(std::span<const Triangle> faces, Index v, const Vec3& x, VertexIndex k, const std::vector<Vec3>& current,
              const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
              InversionCheck& inversion) {
+  // A candidate that is where the vertex already is (a projection of a vertex on its star usually is)
+  // leaves every face as it was: only the degeneracy test can fail.
+  const bool unmoved = x == current[v] && k == correspondence[v];
   return std::all_of(faces.begin(), faces.end(), [&](const Triangle& t) {
     std::array<Vec3, 3> after{};
     for (std::size_t i = 0; i < 3; ++i) after[i] = t[i] == v ? x : current[t[i]];
     if (numeric::is_degenerate(after[0], after[1], after[2])) return false;
+    if (unmoved) return true;
     std::array<VertexIndex, 3> hints{};
     for (std::size_t i = 0; i < 3; ++i) hints[i] = t[i] == v ? k : correspondence[t[i]];
     if (inversion.inverted(after[0], after[1], after[2], hints) &&
@@ -400,7 +414,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
         return is_safe(faces, v, x, k, accepted, correspondence, normals, inversion);
       };
       const auto keeps_angles = [&](const Vec3& x) {
-        return worst_cosine(faces, v, x, accepted) <= worst_cosine(faces, v, accepted[v], accepted);
+        return no_worse_than(faces, v, x, accepted, worst_cosine(faces, v, accepted[v], accepted));
       };
       Vec3 position = accepted[v];
       const bool taken = crease[i] ? accept_slide(proposed[i], correspondence[v], position, safe, keeps_angles)

@@ -174,12 +174,13 @@ bool LengthPass::try_collapse(Index h) {
         return norm(mesh_.position(r) - placement.position) <= targets_.longest;
       });
       if (!near) continue;
-      const auto at = [&](Index v) { return v == y ? placement : placed(v); };
-      const std::optional<double> worst = judge_new_faces(faces, at, normals_, inversion_);
-      if (!worst || !keeps_shape(*worst, old_worst)) continue;
+      // The coverage test before the faces' judgement: it needs no search of the input.
       const auto position = [&](Index v) -> const Vec3& { return v == y ? placement.position : mesh_.position(v); };
       const double coverage = kCollapseCoverage * targets_.target;
       if (!covered_by(from_x, faces, position, coverage) || !covered_by(from_y, faces, position, coverage)) continue;
+      const auto at = [&](Index v) { return v == y ? placement : placed(v); };
+      const std::optional<double> worst = judge_new_faces(faces, at, normals_, inversion_);
+      if (!worst || !keeps_shape(*worst, old_worst)) continue;
       if (!best || deviation < best->deviation || (deviation == best->deviation && *worst < best->worst)) {
         best = Best{deviation, *worst, placement, spoke};
       }
