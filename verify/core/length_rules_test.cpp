@@ -6,7 +6,7 @@
 // area that the target comes from; the roles' table of 5.5.0 (which collapses a short edge tries and
 // whether a long one may be split, for every pair of free, crease and fixed endpoints, on a crease edge of
 // the mesh or not) against the table written out here, and the crease-edge test on a right angle, a flat
-// pair and at its threshold.
+// pair, a degenerate face and at its threshold.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -271,6 +271,15 @@ TEST(LengthRules, CreaseEdgeOfTheMeshComparesTheTwoFaceNormalsWithTheRigidity) {
       EXPECT_EQ(is_crease_edge(y, x, o2, o1, at, r), is_crease_edge(x, y, o1, o2, at, r)) << r << " " << o2;
     }
   }
+  // A degenerate face (o2 on the line through x and y) has the zero normal, so its edges are crease edges
+  // of the mesh exactly when r > 0 (ALGORITHM.md 5.5.0).
+  p.push_back({2.0, 0.0, 0.0});
+  const VertexIndex on_the_line = 6;
+  ASSERT_EQ(face_normal(Triangle{y, x, on_the_line}, at), (Vec3{}));
+  EXPECT_TRUE(is_crease_edge(x, y, o1, on_the_line, at, 0.15));
+  EXPECT_TRUE(is_crease_edge(x, y, o1, on_the_line, at, std::numeric_limits<double>::denorm_min()));
+  EXPECT_FALSE(is_crease_edge(x, y, o1, on_the_line, at, 0.0));
+  EXPECT_FALSE(is_crease_edge(x, y, o1, on_the_line, at, -0.5));
   // Current positions, not the ones the faces had before: lifting o2 out of the plane makes the flat pair
   // a right angle.
   p[flat] = {0.0, 0.0, 1.0};
