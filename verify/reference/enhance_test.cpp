@@ -807,7 +807,7 @@ RC_GTEST_PROP(Enhance, WholePipelineOnAnyMeshesStaysValid, ()) {
 }
 
 // The new roles of 5.5.0 at work, each operation seen on its own. A length pass whose face band allows
-// only one collapse (min_faces two below the live faces, no split) or only one split performs the first
+// only one collapse (min_faces three below the live faces, no split) or only one split performs the first
 // operation that passes, on the mesh as it is, so the mesh before and after show exactly what it did:
 // the removed vertex and its survivor (the vertex that took its place in its faces), or the edge split
 // (the vertex pair that stopped being an edge and whose landed midpoint the new vertex is at). Each is
@@ -1090,17 +1090,18 @@ RC_GTEST_PROP(Enhance, LengthPassRolesOneOperationAtATime, ()) {
   RC_CLASSIFY(counts.feature_splits > 0, "split between features");
 }
 
-// The theorem with the new operations running, through the whole reference pipeline (conversion,
-// decimation with the features pinned, the default enhancement): the promises of 5.6 (check_enhanced:
-// fixed vertices bitwise unmoved, crease vertices on their slide domains or collapsed, the vertex and face
-// counts, the Euler characteristic; every valence in 5..7, validity, no new inverted face), and the new
-// operations do happen. Two families, 100 cases each (1000 in the soak): boxes whose long edges are crowded
-// with crease vertices (rigidity 0.15), where enhancement removes a crease vertex in at least 7% of the
-// cases (measured 14-17% over 300 cases of seeds 567 and 1234), and generated closed meshes at rigidity
-// 0.9 (every vertex whose faces bend by more than about 26 degrees is a feature), where the first length
-// pass taken one operation at a time collapses a free vertex into a feature in at least 5% (measured
-// 10-11%). The collapses need 5-5 or 5-6 edges (or a spoke flip) and shape-keeping faces, so most short
-// edges at features stay; the shares printed are those of the run.
+// The theorem with the new operations running, through the whole reference pipeline (conversion, decimation
+// with the features pinned, the default enhancement): the promises of 5.6 (check_enhanced: fixed vertices
+// bitwise unmoved, crease vertices on their slide domains or collapsed, the vertex and face counts, the
+// Euler characteristic; every valence in 5..7, validity, no new inverted face), and the new operations do
+// happen. Two families, 100 cases each (1000 in the soak): boxes whose long edges are crowded with crease
+// vertices (rigidity 0.15), where enhancement removes a crease vertex in at least 7% of the cases (measured
+// 19% over the default run's 100, 19% and 13% over 300 cases of seeds 567 and 1234), and generated closed
+// meshes at rigidity 0.9 (every vertex whose faces bend by more than about 26 degrees is a feature), where
+// the first length pass taken one operation at a time collapses a free vertex into a feature in at least 5%
+// (measured 9% over the default run's 100, 11% and 10% over 300 cases of seeds 567 and 1234). The collapses
+// need 5-5 or 5-6 edges (or a spoke flip) and shape-keeping faces, so most short edges at features stay;
+// the shares printed are those of the run.
 struct Shares {
   std::size_t cases = 0, crease_removed = 0, free_into_feature = 0, crease_into_feature = 0, feature_splits = 0;
   double share(std::size_t k) const { return 100.0 * static_cast<double>(k) / static_cast<double>(cases); }
