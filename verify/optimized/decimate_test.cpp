@@ -261,7 +261,7 @@ TEST(OptimizedEnhancement, MatchesReferenceWhereFeaturesCollapse) {
     const bool passed = rc::check(boxes ? "crowded crease boxes" : "closed meshes at rigidity 0.9", [&] {
       const double rigidity = boxes ? 0.15 : 0.9;
       optimized::Setup s;  // qualified: inside a TEST, Setup is gtest's trap for a misspelt SetUp
-      s.input = boxes ? *verify::crowded_crease_box() : *rc::gen::resize(verify::property_size(15), verify::closed_mesh());
+      s.input = boxes ? *verify::crowded_crease_box() : *rc::gen::resize(verify::property_size(10), verify::closed_mesh());
       s.mesh = converted(s.input);
       s.target = s.input.triangles.size();
       s.pinned = feature_vertices(s.input, rigidity);

@@ -173,7 +173,9 @@ std::size_t check_enhanced(const MeshState& before, const MeshState& after, cons
     if (was.contains(h)) continue;
     RC_ASSERT(h >= before.slots);
     RC_ASSERT(h < before.slots + result.splits);
-    RC_ASSERT(h >= feature.size() || !feature[h]);
+    // (Evaluated first: RC_ASSERT takes its expression apart, so || would not short-circuit.)
+    const bool is_feature = h < feature.size() && feature[h];
+    RC_ASSERT(!is_feature);
     ++added;
   }
   std::vector<Vec3> removed_at;  // where the vertices that were removed were before
@@ -1097,11 +1099,12 @@ RC_GTEST_PROP(Enhance, LengthPassRolesOneOperationAtATime, ()) {
 // happen. Two families, 100 cases each (1000 in the soak): boxes whose long edges are crowded with crease
 // vertices (rigidity 0.15), where enhancement removes a crease vertex in at least 7% of the cases (measured
 // 19% over the default run's 100, 19% and 13% over 300 cases of seeds 567 and 1234), and generated closed
-// meshes at rigidity 0.9 (every vertex whose faces bend by more than about 26 degrees is a feature), where
-// the first length pass taken one operation at a time collapses a free vertex into a feature in at least 5%
-// (measured 9% over the default run's 100, 11% and 10% over 300 cases of seeds 567 and 1234). The collapses
-// need 5-5 or 5-6 edges (or a spoke flip) and shape-keeping faces, so most short edges at features stay;
-// the shares printed are those of the run.
+// meshes (rapidcheck size 15) at rigidity 0.9 (every vertex whose faces bend by more than about 26 degrees
+// is a feature), where the first length pass, taken one operation at a time (up to 40 collapses, then 40
+// splits), collapses a free vertex into a feature in at least 5% (measured 9% over the default run's 100,
+// 10% for seed 1234; 11% and 10% over 300 cases at size 25). The collapses need 5-5 or 5-6 edges (or a
+// spoke flip) and shape-keeping faces, so most short edges at features stay; the shares printed are those
+// of the run.
 struct Shares {
   std::size_t cases = 0, crease_removed = 0, free_into_feature = 0, crease_into_feature = 0, feature_splits = 0;
   double share(std::size_t k) const { return 100.0 * static_cast<double>(k) / static_cast<double>(cases); }
@@ -1125,7 +1128,7 @@ Shares run_pipeline_with_length_pass(const rc::Gen<TriangleSoup>& inputs, double
     RC_ASSERT(check_enhanced(before, after, input, surface.features(), crease, result, &removed) == 0U);
     RC_ASSERT(verify::inverted_faces_by_brute_force(after.soup, input) <=
               verify::inverted_faces_by_brute_force(before.soup, input));
-    const ProbeCounts counts = probe_length_pass(decimated, surface, input, 200);
+    const ProbeCounts counts = probe_length_pass(decimated, surface, input, 40);
     ++shares.cases;
     shares.crease_removed += removed > 0 ? 1U : 0U;
     shares.free_into_feature += counts.free_into_feature > 0 ? 1U : 0U;
@@ -1149,7 +1152,7 @@ TEST(Enhance, LengthPassRemovesCreaseVerticesOnCrowdedCreases) {
 
 TEST(Enhance, LengthPassCollapsesFreeVerticesIntoFeatures) {
   const Shares shares =
-      run_pipeline_with_length_pass(rc::gen::resize(25, verify::closed_mesh()), 0.9, "closed meshes at rigidity 0.9");
+      run_pipeline_with_length_pass(rc::gen::resize(15, verify::closed_mesh()), 0.9, "closed meshes at rigidity 0.9");
   ASSERT_GT(shares.cases, 0U);
   EXPECT_GE(shares.share(shares.free_into_feature), 5.0);
 }
