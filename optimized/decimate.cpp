@@ -37,11 +37,16 @@ struct Placement {
   bool keeps_b = false;  // the larger endpoint survives: it is pinned and the placement is its position
 };
 
+// A settled edge also keeps which of rule 5's placements its evaluation chose, so that collapsing it
+// needs no second evaluation: every input of that choice is unchanged while the edge stays settled.
+enum class Chosen : std::uint8_t { kProjected, kAtA, kAtB };
+
 struct Evaluation {
   bool allowed = false;
   double cost = 0.0;
   Placement placement{};
   Placement projected{};  // placement() before rule 5's fallback: what the queue keeps for the edge
+  Chosen chosen = Chosen::kProjected;  // which of rule 5's candidates placement is
 };
 
 // What the queue keeps for an edge. A *settled* edge's key is its exact key (cost, a, b); an *unsettled*
@@ -51,6 +56,7 @@ struct Queued {
   Placement projected{};
   bool settled = false;
   bool has_projection = false;  // projected is exact for the current endpoints (see Reuse)
+  Chosen chosen = Chosen::kProjected;  // for a settled edge
 };
 
 // Whether evaluate may take an edge's projected placement from the queue. The queue's copy stays exact
@@ -108,7 +114,7 @@ class Decimator {
     quadrics_.resize(slots);
     correspondence_.assign(slots, 0);
     slack_.assign(slots, 0.0);
-    region_mark_.assign(slots, 0);
+    in_region_.assign((std::size_t{slots} + 63) / 64, 0);
     double reach = 0.0;
     for (const Vec3& p : surface.positions()) reach = std::max({reach, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
     // Each vertex's start values depend on the mesh and S only (§0.4), so ranges of vertices run on
@@ -324,6 +330,9 @@ class Decimator {
     if (!chosen) return result;
     result.allowed = true;
     result.placement = *chosen;
+    result.chosen = same_bits(*chosen, result.projected) ? Chosen::kProjected
+                    : same_bits(*chosen, at_a)           ? Chosen::kAtA
+                                                         : Chosen::kAtB;
     result.cost = collapse_cost(q, result.placement.position, position(a), position(b), options_.length_weight,
                                 regularity(h));
     return result;
@@ -331,17 +340,29 @@ class Decimator {
 
   void store(Index e, const Evaluation& evaluation) {
     if (evaluation.allowed) {
-      queue_.set(e, key(e, evaluation), Queued{evaluation.projected, true, true});
+      queue_.set(e, key(e, evaluation), Queued{evaluation.projected, true, true, evaluation.chosen});
     } else {
       queue_.erase(e);
     }
   }
 
-  // After an operation that may have changed e's admissibility or cost: out of the queue if its
-  // valences forbid it, else queued unsettled, keeping a projected placement that is still exact.
+  // After a collapse that may have changed e's admissibility or cost: out of the queue if its valences
+  // forbid it, else queued unsettled, keeping a projected placement that is still exact. An edge whose
+  // endpoints fail rule 1 is not queued, so it needs no look-up: a collapse only raises the survivor's
+  // valence, and every edge of the survivor was dequeued; every other valence stayed or fell, so the
+  // edge failed rule 1 before the collapse too, and a queued edge passes rules 1-2 after every
+  // operation (each operation requeues or drops every edge whose valences it changed).
   void unsettle(Index e) {
     const Index h = ascending(e);
-    if (!valences_allow(h)) {
+    const unsigned da = valence_[mesh_.tail(h)];
+    const unsigned db = valence_[mesh_.tip(h)];
+    if (!collapse_valences_allowed(da, db, 6, 6)) {
+      MESH567_OPT_ASSERT(!queue_.contains(e), "a queued edge fails rule 1 after a collapse");
+      return;
+    }
+    const unsigned du1 = valence_[mesh_.opposite(h)];
+    const unsigned du2 = valence_[mesh_.opposite(HalfEdgeMesh::twin(h))];
+    if (!collapse_valences_allowed(da, db, du1, du2)) {
       queue_.erase(e);
       return;
     }
@@ -355,6 +376,31 @@ class Decimator {
     queue_.set(e, unsettled_key(h), queued);
   }
 
+  // The evaluation a settled edge e had when it was stored, which is what evaluate(e) would give now:
+  // its key is exact, and the placement it chose is rebuilt from the projection kept with it or from the
+  // endpoint it fell back to, whose position and correspondence are unchanged while e stays settled.
+  Evaluation settled_evaluation(Index e) const {
+    const Queued& queued = queue_.value(e);
+    const EdgeKey& key = queue_.key(e);
+    Evaluation result;
+    result.allowed = true;
+    result.cost = key.cost;
+    result.projected = queued.projected;
+    result.chosen = queued.chosen;
+    switch (queued.chosen) {
+      case Chosen::kProjected:
+        result.placement = queued.projected;
+        break;
+      case Chosen::kAtA:
+        result.placement = {position(key.a), correspondence_[key.a], false};
+        break;
+      case Chosen::kAtB:
+        result.placement = {position(key.b), correspondence_[key.b], false};
+        break;
+    }
+    return result;
+  }
+
   // Evaluates unsettled edges from the top until a settled one is on top: that is the allowed edge of
   // smallest exact key, since every other allowed edge is queued with its exact key or a lower bound
   // of it. Returns its evaluation, or nothing when no edge is allowed.
@@ -365,7 +411,7 @@ class Decimator {
       const Index e = queue_.top();
       if (queue_.value(e).settled) {
         if (e == settled_edge) return settled_now;
-        return evaluate(e);
+        return settled_evaluation(e);
       }
       const Evaluation evaluation = evaluate(e);
       store(e, evaluation);
@@ -377,19 +423,19 @@ class Decimator {
     return std::nullopt;
   }
 
+  // Region membership is one bit per vertex, set for the region's few vertices and cleared when the next
+  // region begins: the 2-ring that collect_near asks about then costs a bit in an array that stays in
+  // cache instead of a cold cache line per vertex.
   void begin_region() {
-    if (++region_stamp_ == 0) {  // wrapped: old marks could match again
-      std::fill(region_mark_.begin(), region_mark_.end(), 0);
-      region_stamp_ = 1;
-    }
+    for (const Index v : region_) in_region_[v >> 6U] &= ~(std::uint64_t{1} << (v & 63U));
     region_.clear();
   }
   void add_to_region(Index v) {
-    if (region_mark_[v] == region_stamp_) return;
-    region_mark_[v] = region_stamp_;
+    if (in_region(v)) return;
+    in_region_[v >> 6U] |= std::uint64_t{1} << (v & 63U);
     region_.push_back(v);
   }
-  bool in_region(Index v) const { return region_mark_[v] == region_stamp_; }
+  bool in_region(Index v) const { return ((in_region_[v >> 6U] >> (v & 63U)) & 1U) != 0; }
 
   // The edges whose admissibility or cost an operation can have changed (§4.4), each once: every edge
   // with an endpoint in the region, and every edge opposite a vertex of `opposite_of` (its valence or
@@ -598,7 +644,8 @@ class Decimator {
       const bool stale = key.a != mesh_.tail(h) || key.b != mesh_.tip(h) ||
                          (queued.settled && (!fresh.allowed || fresh.cost != key.cost)) ||
                          (fresh.allowed && !(key.cost <= fresh.cost)) ||
-                         (fresh.allowed && queued.has_projection && !same_bits(fresh.projected, queued.projected));
+                         (fresh.allowed && queued.has_projection && !same_bits(fresh.projected, queued.projected)) ||
+                         (queued.settled && fresh.allowed && !same_bits(fresh.placement, settled_evaluation(e).placement));
       if (stale) throw std::logic_error(where + "stale cache for edge " + std::to_string(e));
     }
   }
@@ -613,8 +660,7 @@ class Decimator {
   std::vector<double> slack_;          // per vertex: its quadric's slack (quadric_floor.hpp)
   double coordinate_bound_ = 0.0;      // bounds every coordinate of every placement
   EdgeQueue<Queued> queue_;
-  std::vector<Index> region_mark_;  // per vertex: region_stamp_ when in region_
-  Index region_stamp_ = 0;
+  std::vector<std::uint64_t> in_region_;  // bit v: v is in region_
   std::vector<Index> region_;
   std::vector<Index> near_;
   std::vector<Evaluation> evaluations_;

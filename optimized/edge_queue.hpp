@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "optimized/half_edge_mesh.hpp"
+#include "optimized/uninitialized_allocator.hpp"
 
 namespace mesh567::optimized {
 
@@ -31,23 +32,28 @@ struct EdgeKey {
 template <class Value>
 class EdgeQueue {
  public:
-  explicit EdgeQueue(Index edge_slots) : position_(edge_slots, kAbsent) {}
+  explicit EdgeQueue(Index edge_slots) : queued_((std::size_t{edge_slots} + 63) / 64, 0) {
+    slot_of_.resize(edge_slots);  // uninitialized: read only where queued_ says so
+  }
 
   bool empty() const { return heap_.empty(); }
-  bool contains(Index e) const { return position_[e] != kAbsent; }
-  const EdgeKey& key(Index e) const { return heap_[position_[e]].key; }
+  //! One bit per edge: an operation asks this of some thirty edges around it, nearly all of them not
+  //! queued, and a bit array stays in cache where an index per edge does not.
+  bool contains(Index e) const { return ((queued_[e >> 6U] >> (e & 63U)) & 1U) != 0; }
+  const EdgeKey& key(Index e) const { return heap_[at_[slot_of_[e]]].key; }
   //! The value stored with e. Precondition: contains(e).
-  const Value& value(Index e) const { return values_[heap_[position_[e]].slot]; }
+  const Value& value(Index e) const { return values_[slot_of_[e]]; }
   //! The edge with the smallest key. Precondition: !empty().
   Index top() const { return heap_.front().edge; }
 
   //! Inserts e or replaces its key and value. O(log E).
   void set(Index e, const EdgeKey& key, const Value& value) {
     if (contains(e)) {
-      const Index at = position_[e];
+      const Index slot = slot_of_[e];
+      const Index at = at_[slot];
       const bool smaller = key < heap_[at].key;
       heap_[at].key = key;
-      values_[heap_[at].slot] = value;
+      values_[slot] = value;
       if (smaller) {
         sift_up(at);
       } else {
@@ -55,24 +61,28 @@ class EdgeQueue {
       }
       return;
     }
-    heap_.push_back({key, e, take_slot(value)});
-    position_[e] = static_cast<Index>(heap_.size() - 1);
-    sift_up(position_[e]);
+    const Index slot = take_slot(value);
+    slot_of_[e] = slot;
+    queued_[e >> 6U] |= std::uint64_t{1} << (e & 63U);
+    heap_.push_back({key, e, slot});
+    at_[slot] = static_cast<Index>(heap_.size() - 1);
+    sift_up(static_cast<Index>(heap_.size() - 1));
   }
 
   //! Removes e if present. O(log E).
   void erase(Index e) {
     if (!contains(e)) return;
-    const Index at = position_[e];
-    position_[e] = kAbsent;
-    free_slots_.push_back(heap_[at].slot);
+    queued_[e >> 6U] &= ~(std::uint64_t{1} << (e & 63U));
+    const Index slot = slot_of_[e];
+    const Index at = at_[slot];
+    free_slots_.push_back(slot);
     if (at + 1 == heap_.size()) {
       heap_.pop_back();
       return;
     }
     heap_[at] = heap_.back();
     heap_.pop_back();
-    position_[heap_[at].edge] = at;
+    at_[heap_[at].slot] = at;
     if (at > 0 && heap_[at].key < heap_[parent(at)].key) {
       sift_up(at);
     } else {
@@ -83,16 +93,20 @@ class EdgeQueue {
   //! Replaces the whole content by `entries` (edge, key), each edge at most once, with values[i] stored
   //! for entries[i]. O(E).
   void assign(std::vector<std::pair<Index, EdgeKey>> entries, std::vector<Value> values) {
-    for (const Entry& entry : heap_) position_[entry.edge] = kAbsent;
+    for (const Entry& entry : heap_) queued_[entry.edge >> 6U] &= ~(std::uint64_t{1} << (entry.edge & 63U));
     heap_.clear();
     free_slots_.clear();
     values_ = std::move(values);
+    at_.assign(values_.size(), 0);
     heap_.reserve(entries.size());
     for (std::size_t i = 0; i < entries.size(); ++i) {
-      heap_.push_back({entries[i].second, entries[i].first, static_cast<Index>(i)});
+      const Index e = entries[i].first;
+      heap_.push_back({entries[i].second, e, static_cast<Index>(i)});
+      slot_of_[e] = static_cast<Index>(i);
+      queued_[e >> 6U] |= std::uint64_t{1} << (e & 63U);
     }
     entries = {};
-    for (std::size_t i = 0; i < heap_.size(); ++i) position_[heap_[i].edge] = static_cast<Index>(i);
+    for (std::size_t i = 0; i < heap_.size(); ++i) at_[heap_[i].slot] = static_cast<Index>(i);
     for (std::size_t i = heap_.size() / kArity + 1; i-- > 0;) {
       if (i < heap_.size()) sift_down(static_cast<Index>(i));
     }
@@ -102,9 +116,8 @@ class EdgeQueue {
   struct Entry {
     EdgeKey key;
     Index edge = 0;
-    Index slot = 0;  // into values_; fills what would be padding
+    Index slot = 0;  // into values_ and at_; fills what would be padding
   };
-  static constexpr Index kAbsent = kInvalid;
   static constexpr Index kArity = 4;
 
   static Index parent(Index at) { return (at - 1) / kArity; }
@@ -112,6 +125,7 @@ class EdgeQueue {
   Index take_slot(const Value& value) {
     if (free_slots_.empty()) {
       values_.push_back(value);
+      at_.push_back(0);
       return static_cast<Index>(values_.size() - 1);
     }
     const Index slot = free_slots_.back();
@@ -120,9 +134,12 @@ class EdgeQueue {
     return slot;
   }
 
+  // A sift moves entries between levels and records each one's new position. Positions are kept per
+  // slot, not per edge: the slots in use are dense (freed ones are reused first), so these writes stay
+  // in a small array instead of landing on a cold cache line of an edge-sized one at every level.
   void place(Index at, const Entry& entry) {
     heap_[at] = entry;
-    position_[entry.edge] = at;
+    at_[entry.slot] = at;
   }
 
   void sift_up(Index at) {
@@ -155,8 +172,10 @@ class EdgeQueue {
   }
 
   std::vector<Entry> heap_;
-  std::vector<Index> position_;
-  std::vector<Value> values_;
+  std::vector<std::uint64_t> queued_;  // bit e: e is in heap_
+  IndexArray slot_of_;                 // per edge: its slot while queued
+  std::vector<Index> at_;              // per slot: where its entry is in heap_
+  std::vector<Value> values_;          // per slot
   std::vector<Index> free_slots_;
 };
 

@@ -4,32 +4,11 @@
 
 namespace mesh567::numeric {
 
-Quadric operator+(const Quadric& a, const Quadric& b) {
-  return {a.xx + b.xx, a.xy + b.xy, a.xz + b.xz, a.xw + b.xw, a.yy + b.yy,
-          a.yz + b.yz, a.yw + b.yw, a.zz + b.zz, a.zw + b.zw, a.ww + b.ww};
-}
-
 Quadric face_quadric(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
   const Vec3 n = unit_normal(p0, p1, p2);
   if (n == Vec3{}) return {};
   const double d = -dot(n, p0);
   return {n.x * n.x, n.x * n.y, n.x * n.z, n.x * d, n.y * n.y, n.y * n.z, n.y * d, n.z * n.z, n.z * d, d * d};
-}
-
-double evaluate(const Quadric& q, const Vec3& p) {
-  const double x = p.x;
-  const double y = p.y;
-  const double z = p.z;
-  double sum = q.xx * x * x;
-  sum = sum + 2.0 * q.xy * x * y;
-  sum = sum + 2.0 * q.xz * x * z;
-  sum = sum + 2.0 * q.xw * x;
-  sum = sum + q.yy * y * y;
-  sum = sum + 2.0 * q.yz * y * z;
-  sum = sum + 2.0 * q.yw * y;
-  sum = sum + q.zz * z * z;
-  sum = sum + 2.0 * q.zw * z;
-  return sum + q.ww;
 }
 
 std::optional<Vec3> optimum(const Quadric& q) {

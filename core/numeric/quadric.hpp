@@ -21,7 +21,11 @@ struct Quadric {
 };
 
 //! Entry-wise a + b, each entry as (a.e + b.e). Not associative in floating point: callers fix the order.
-Quadric operator+(const Quadric& a, const Quadric& b);
+//! Inline, like evaluate(): decimation sums and evaluates quadrics for every edge it evaluates.
+inline Quadric operator+(const Quadric& a, const Quadric& b) {
+  return {a.xx + b.xx, a.xy + b.xy, a.xz + b.xz, a.xw + b.xw, a.yy + b.yy,
+          a.yz + b.yz, a.yw + b.yw, a.zz + b.zz, a.zw + b.zw, a.ww + b.ww};
+}
 
 //! The quadric of the plane through the face (p0, p1, p2), corners in canonical order: n = unit_normal
 //! (face_geometry.hpp), d = -dot(n, p0); entries xx = n.x*n.x, xy = n.x*n.y, xz = n.x*n.z, xw = n.x*d,
@@ -32,7 +36,21 @@ Quadric face_quadric(const Vec3& p0, const Vec3& p1, const Vec3& p2);
 //! Q(p), evaluated as
 //!   ((((((((xx*x*x + 2*xy*x*y) + 2*xz*x*z) + 2*xw*x) + yy*y*y) + 2*yz*y*z) + 2*yw*y) + zz*z*z) + 2*zw*z) + ww
 //! where each product is taken left to right (2*xy*x*y = ((2*xy)*x)*y).
-double evaluate(const Quadric& q, const Vec3& p);
+inline double evaluate(const Quadric& q, const Vec3& p) {
+  const double x = p.x;
+  const double y = p.y;
+  const double z = p.z;
+  double sum = q.xx * x * x;
+  sum = sum + 2.0 * q.xy * x * y;
+  sum = sum + 2.0 * q.xz * x * z;
+  sum = sum + 2.0 * q.xw * x;
+  sum = sum + q.yy * y * y;
+  sum = sum + 2.0 * q.yz * y * z;
+  sum = sum + 2.0 * q.yw * y;
+  sum = sum + q.zz * z * z;
+  sum = sum + 2.0 * q.zw * z;
+  return sum + q.ww;
+}
 
 //! The conditioning bound of optimum(): A is accepted when det(A) > kWellConditioned * t*t*t, t = trace(A).
 //! For a sum of unit-normal plane quadrics A's eigenvalues are >= 0 and sum to t, so det / t^3 is at most

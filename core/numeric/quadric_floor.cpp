@@ -28,15 +28,4 @@ double merged_slack(double slack_a, double slack_b, const Quadric& merged) {
   return (slack_a + slack_b) * (1.0 + 4.0 * kUnitRoundoff) + 36.0 * kUnitRoundoff * max_abs_entry(merged);
 }
 
-// Q(p) = Σ_i w_i e_i m_i(p) over the ten entries e_i, weights w_i (1 on the diagonal and for ww, 2
-// elsewhere: Σ w_i = 16) and monomials m_i (x², xy, ..., x, ..., 1), each |m_i| <= (1 + R)². With the
-// exact entries the sum is a sum of squares, >= 0; the stored entries move it by at most 16(1 + R)²·E.
-// evaluate() rounds each term (3 products) and 9 sums: at most 13u·Σ|terms| <= 13u·16(1 + R)²·M. Hence
-// evaluate >= -16(1 + R)²(E + 13u·M) for the sum's E and M, and E_sum + 13u·M_sum <= 2(T_a + T_b) as in
-// merged_slack; 64 instead of 32 covers this computation's rounding.
-double floor_of_sum(double slack_a, double slack_b, double coordinate_bound) {
-  const double reach = 1.0 + coordinate_bound;
-  return 64.0 * (reach * reach) * (slack_a + slack_b);
-}
-
 }  // namespace mesh567::numeric
