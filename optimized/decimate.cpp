@@ -22,6 +22,7 @@
 #include "optimized/check.hpp"
 #include "optimized/edge_queue.hpp"
 #include "optimized/parallel_for.hpp"
+#include "optimized/uninitialized_allocator.hpp"
 
 namespace mesh567::optimized {
 namespace {
@@ -108,11 +109,17 @@ class Decimator {
         surface_(surface),
         regularity_table_(options.regularity_weight),
         queue_(mesh.edge_slots()) {
+    // Huge pages for the per-vertex arrays (optimized/uninitialized_allocator.hpp): collapses visit
+    // vertices all over the mesh, and with 4 KiB pages nearly every quadric they read is a TLB miss.
+    reserve_huge(valence_, valences.size());
     valence_.assign(valences.begin(), valences.end());
     std::vector<Index>().swap(valences);
     const Index slots = mesh_.vertex_slots();
+    reserve_huge(quadrics_, slots);
     quadrics_.resize(slots);
+    reserve_huge(correspondence_, slots);
     correspondence_.assign(slots, 0);
+    reserve_huge(slack_, slots);
     slack_.assign(slots, 0.0);
     in_region_.assign((std::size_t{slots} + 63) / 64, 0);
     double reach = 0.0;

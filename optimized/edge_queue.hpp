@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <iterator>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -96,9 +97,16 @@ class EdgeQueue {
     for (const Entry& entry : heap_) queued_[entry.edge >> 6U] &= ~(std::uint64_t{1} << (entry.edge & 63U));
     heap_.clear();
     free_slots_.clear();
-    values_ = std::move(values);
+    // Huge pages (uninitialized_allocator.hpp) for the heap and the slot arrays, with room to grow: a
+    // sift and a value look-up land anywhere in them.
+    const std::size_t room = 2 * entries.size();
+    values_.clear();
+    reserve_huge(values_, room);
+    values_.insert(values_.end(), std::make_move_iterator(values.begin()), std::make_move_iterator(values.end()));
+    values = {};
+    reserve_huge(at_, room);
     at_.assign(values_.size(), 0);
-    heap_.reserve(entries.size());
+    reserve_huge(heap_, room);
     for (std::size_t i = 0; i < entries.size(); ++i) {
       const Index e = entries[i].first;
       heap_.push_back({entries[i].second, e, static_cast<Index>(i)});
