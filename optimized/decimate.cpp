@@ -449,14 +449,24 @@ class Decimator {
   // neighbours changed) that has no endpoint in the region. The reference re-evaluates a superset (every
   // edge with an endpoint in the closed neighbourhood of all changed vertices); the edges left out
   // depend on nothing that changed, which check_invariants verifies after every operation.
+  //
+  // With kRule1Only (after a collapse) it leaves out the edges whose endpoints' valences fail rule 1:
+  // they are not queued and stay forbidden (unsettle), so nothing is to be done for them, and most of
+  // the edges are such. A vertex of valence 7 has none that passes (every valence is at least 5).
+  template <bool kRule1Only>
   void collect_near(std::span<const Index> opposite_of) {
     near_.clear();
+    const auto passes = [](unsigned dv, unsigned dw) {
+      return !kRule1Only || collapse_valences_allowed(dv, dw, 6, 6);
+    };
     for (const Index v : region_) {
+      const unsigned dv = valence_[v];
+      if (kRule1Only && !collapse_valences_allowed(dv, 5, 6, 6)) continue;
       const Index start = mesh_.out(v);
       Index g = start;
       do {
         const Index w = mesh_.tip(g);
-        if (!in_region(w) || v < w) near_.push_back(HalfEdgeMesh::edge(g));
+        if ((!in_region(w) || v < w) && passes(dv, valence_[w])) near_.push_back(HalfEdgeMesh::edge(g));
         g = mesh_.rotate(g);
       } while (g != start);
     }
@@ -467,7 +477,9 @@ class Decimator {
       do {
         const Index rim = mesh_.next(g);
         g = mesh_.rotate(g);
-        if (in_region(mesh_.tail(rim)) || in_region(mesh_.tip(rim))) continue;
+        const Index x = mesh_.tail(rim);
+        const Index y = mesh_.tip(rim);
+        if (in_region(x) || in_region(y) || !passes(valence_[x], valence_[y])) continue;
         const Index e = HalfEdgeMesh::edge(rim);
         if (std::find(near_.begin() + static_cast<std::ptrdiff_t>(inner), near_.end(), e) == near_.end()) {
           near_.push_back(e);
@@ -490,7 +502,7 @@ class Decimator {
       g = mesh_.rotate(g);
     } while (g != start);
     const std::array<Index, 2> opposite{u1, u2};
-    collect_near(opposite);
+    collect_near<true>(opposite);
   }
 
   // Around a flip of (x, y) into (o1, o2): the four vertices (valences, neighbours, faces) and the edges
@@ -498,7 +510,7 @@ class Decimator {
   void collect_around_flip(const std::array<Index, 4>& quad) {
     begin_region();
     for (const Index v : quad) add_to_region(v);
-    collect_near(quad);
+    collect_near<false>(quad);
   }
 
   void dequeue_around(Index v) {

@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cstdint>
 #include <iterator>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -25,8 +24,13 @@ struct EdgeKey {
   Index a = 0;  //!< the smaller endpoint
   Index b = 0;
 
+  //! (cost, a, b) lexicographically, exactly as std::tie(cost, a, b) < ... compares in C++20 (through
+  //! <=>: a cost that is greater or unordered (NaN) decides "not less", an equal one passes to a, b),
+  //! written out because heap sifts spend much of their time here.
   friend bool operator<(const EdgeKey& l, const EdgeKey& r) {
-    return std::tie(l.cost, l.a, l.b) < std::tie(r.cost, r.a, r.b);
+    if (l.cost < r.cost) return true;
+    if (!(l.cost == r.cost)) return false;
+    return l.a < r.a || (l.a == r.a && l.b < r.b);
   }
 };
 
