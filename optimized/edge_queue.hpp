@@ -1,12 +1,13 @@
 #pragma once
 //! The decimation's priority queue: an indexed 4-ary min-heap of edges keyed by (cost, a, b), with the
-//! key stored in the heap entry (no pointer chase per comparison) and each edge's heap position kept, so
-//! that an edge's key can be replaced or removed in O(log E). Four children per node halve the depth of
-//! a binary heap and put siblings on one or two cache lines: a large mesh's heap does not fit in cache,
-//! and its levels, not the comparisons, are what a sift pays for. The pop order is the key order, which is
-//! what makes it interchangeable with the reference's std::set of keys. Each queued edge also carries a
-//! Value, kept in a slot pool so that sifting moves only the small heap entries; memory is O(queued
-//! edges), not O(E).
+//! key stored in the heap entry (no pointer chase per comparison) and each queued edge's heap position
+//! kept, so that an edge's key can be replaced or removed in O(log E). Four children per node halve the
+//! depth of a binary heap and put siblings on one or two cache lines: a large mesh's heap does not fit in
+//! cache, and its levels, not the comparisons, are what a sift pays for. The pop order is the key order
+//! (keys are distinct), whatever the heap's layout, which is what makes it interchangeable with the
+//! reference's std::set of keys. Each queued edge also carries a Value, kept in a slot pool so that
+//! sifting moves only the small heap entries; the heap, the values and the positions (per slot) are
+//! O(queued edges), and per edge there is one bit (queued or not) and one slot index.
 
 #include <algorithm>
 #include <cstdint>
