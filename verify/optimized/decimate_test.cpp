@@ -279,7 +279,9 @@ TEST(OptimizedEnhancement, MatchesReferenceWhereFeaturesCollapse) {
     const double share = 100.0 * static_cast<double>(creases_removed) / static_cast<double>(cases);
     std::printf("%s: a crease vertex collapsed in %.0f%% of %zu cases\n", boxes ? "crowded crease boxes" : "closed meshes at 0.9",
                 share, cases);
-    if (boxes) EXPECT_GE(share, 7.0);
+    if (boxes) {
+      EXPECT_GE(share, 7.0);
+    }
   }
 }
 
