@@ -1587,13 +1587,7 @@ TEST(Enhance, LengthPassEvensOutEdgeLengths) {
   const TriangleSoup input = read_mesh(std::string(MESH567_SOURCE_DIR) + "/app/sample/eight.off").soup;
   ASSERT_TRUE(validate(input).valid);
   const InputSurface surface(input, 0.15);
-  Mesh mesh = to_openmesh(input);
-  convert_to_567(mesh);
-  DecimateOptions decimate_options;
-  decimate_options.target_faces = input.triangles.size();
-  decimate_options.pinned = surface.features();
-  decimate_options.surface = &surface;
-  decimate(mesh, decimate_options);
+  Mesh mesh = decimated_for_enhancement(input, surface);
   const double decimated = edge_length_variation(to_soup(mesh));
 
   Mesh without = mesh;
