@@ -335,7 +335,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
   }
   parallel_for(live.size(), options.threads, kMinVerticesPerThread, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
-      if (!feature[live[i]]) correspondence[i] = numeric::land_near(stars, dense.position(static_cast<Index>(i))).corner;
+      if (!feature[live[i]]) correspondence[i] = input_surface.nearest_corner(dense.position(static_cast<Index>(i)));
     }
   });
   // movable: the dense indices of the live vertices that are not fixed, ascending; crease[i] the slide

@@ -218,7 +218,7 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
   for (const VH v : mesh.vertices()) {
     const std::size_t i = static_cast<std::size_t>(v.idx());
     correspondence[i] = fixed[i] || crease[i] ? static_cast<VertexIndex>(i)
-                                              : numeric::land_near(stars, to_vec3(mesh.point(v))).corner;
+                                              : input_surface.nearest_corner(to_vec3(mesh.point(v)));
   }
 
   // Every proposal is computed from the positions and correspondences at the start of the iteration

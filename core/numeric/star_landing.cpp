@@ -31,14 +31,4 @@ StarLanding land_on_star(const SurfaceStars& stars, const Vec3& q, VertexIndex j
   return best;
 }
 
-StarLanding land_near(const SurfaceStars& stars, const Vec3& q) {
-  const VertexIndex j = stars.nearest_star_vertex(q);
-  StarLanding best = land_on_star(stars, q, j);
-  for (const VertexIndex k : stars.neighbours(j)) {
-    const StarLanding candidate = land_on_star(stars, q, k);
-    if (candidate.distance2 < best.distance2) best = candidate;
-  }
-  return best;
-}
-
 }  // namespace mesh567::numeric

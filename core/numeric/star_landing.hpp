@@ -19,8 +19,4 @@ struct StarLanding {
 //! on a tie. Precondition: j has a star triangle. O(star size).
 StarLanding land_on_star(const SurfaceStars& stars, const Vec3& q, VertexIndex j);
 
-//! The landing of q on the star of j = nearest_star_vertex(q) or of one of j's neighbours: the smallest
-//! distance2, j first and then the neighbours in ascending order winning ties. O(log n + 2-ring size).
-StarLanding land_near(const SurfaceStars& stars, const Vec3& q);
-
 }  // namespace mesh567::numeric

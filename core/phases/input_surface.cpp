@@ -30,11 +30,29 @@ InputSurface::InputSurface(const TriangleSoup& soup, double rigidity)
 InputSurface::InputSurface(const TriangleSoup& soup, const ValidationReport& validation, double rigidity)
     : stars_(validated(soup, validation, rigidity)), features_(feature_vertices(soup, rigidity)),
       creases_(crease_vertices(soup, rigidity)), rigidity_(rigidity), triangles_(soup) {
+  corners_.reserve(soup.triangles.size());
   for (const Triangle& face : soup.triangles) {
     const Triangle t = canonical(face);
     const std::vector<Vec3>& p = soup.positions;
     area_ += 0.5 * norm(numeric::area_vector(p[t[0]], p[t[1]], p[t[2]]));
+    corners_.push_back(t);
   }
+}
+
+VertexIndex InputSurface::nearest_corner(const Vec3& q) const {
+  const metrics::NearestTriangle nearest = triangles_.nearest(q);
+  const Triangle& t = corners_[nearest.triangle];
+  const std::vector<Vec3>& p = positions();
+  VertexIndex corner = t[0];
+  double best = squared_norm(p[t[0]] - nearest.point);
+  for (std::size_t k = 1; k < 3; ++k) {
+    const double d = squared_norm(p[t[k]] - nearest.point);
+    if (d < best || (d == best && t[k] < corner)) {
+      best = d;
+      corner = t[k];
+    }
+  }
+  return corner;
 }
 
 }  // namespace mesh567

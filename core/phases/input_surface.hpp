@@ -40,6 +40,10 @@ class InputSurface {
   //! the quality metric builds over the input (core/metrics/triangle_quality.hpp), so a face that
   //! metrics::is_inverted finds inverted against it is the face the metric counts.
   const metrics::TriangleBvh& triangles() const { return triangles_; }
+  //! Of the canonical corners of the input triangle nearest to q (triangles().nearest(q)), the one nearest
+  //! to that triangle's closest point, the smaller index on a tie: a vertex whose star holds the nearest
+  //! triangle (ALGORITHM.md 5.4). Precondition: q is finite.
+  VertexIndex nearest_corner(const Vec3& q) const;
 
  private:
   numeric::SurfaceStars stars_;
@@ -48,6 +52,7 @@ class InputSurface {
   double rigidity_;
   double area_ = 0.0;
   metrics::TriangleBvh triangles_;
+  std::vector<Triangle> corners_;  // the soup's triangles, canonical, in the soup's order
 };
 
 }  // namespace mesh567

@@ -302,7 +302,7 @@ RC_GTEST_PROP(Enhance, JitteredMeshReturnsOntoTheSurface, ()) {
 }
 
 //! ALGORITHM.md 5.4-5.5 recomputed on the soup, with neither OpenMesh nor the search grid nor the core
-//! helpers: brute-force nearest input vertex, stars, rings and normals rebuilt from the face lists.
+//! helpers: brute-force nearest input triangle, stars, rings and normals rebuilt from the face lists.
 //! `fixed` and `crease` (its input crease ends) are per soup vertex and, in this test, soup vertex
 //! i < input size is input vertex i.
 //! `reversed` and `inverted` hold the numbers of reversed and of inverted faces (5.4) before the first
@@ -350,11 +350,9 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
   std::sort(input_faces.begin(), input_faces.end(),
             [&](const Triangle& l, const Triangle& r) { return sorted(l) < sorted(r); });
   std::vector<std::vector<Triangle>> star(in.size());
-  std::vector<std::set<VertexIndex>> input_ring(in.size());
   for (const Triangle& t : input_faces) {
     for (std::size_t k = 0; k < 3; ++k) {
       star[t[k]].push_back(t);
-      input_ring[t[k]].insert({t[(k + 1) % 3], t[(k + 2) % 3]});
     }
   }
   std::vector<Vec3> normal(in.size());
@@ -543,21 +541,30 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
       c[v] = input_index[v];
       continue;
     }
+    // 5.4: the nearest corner of the input triangle nearest to P(v), by a scan of every input triangle
+    // ranked by (squared distance, sorted corners, soup order).
+    const Vec3& q = mesh.positions[v];
     double best_d2 = std::numeric_limits<double>::infinity();
-    VertexIndex nearest = 0;
-    for (std::size_t j = 0; j < in.size(); ++j) {
-      const double d2 = squared_norm(in[j] - mesh.positions[v]);
-      if (!star[j].empty() && d2 < best_d2) {
-        nearest = static_cast<VertexIndex>(j);
+    Triangle best_sorted{};
+    Triangle nearest{};
+    Vec3 point{};
+    for (const Triangle& face : input.triangles) {
+      const Triangle t = canonical(face);
+      const Vec3 x = numeric::closest_point_on_triangle(q, in[t[0]], in[t[1]], in[t[2]]);
+      const double d2 = squared_norm(q - x);
+      if (d2 < best_d2 || (d2 == best_d2 && sorted(t) < best_sorted)) {
         best_d2 = d2;
+        best_sorted = sorted(t);
+        nearest = t;
+        point = x;
       }
     }
-    Landing best = land(mesh.positions[v], nearest);
-    for (const VertexIndex k : input_ring[nearest]) {
-      const Landing candidate = land(mesh.positions[v], k);
-      if (candidate.d2 < best.d2) best = candidate;
+    c[v] = nearest[0];
+    for (const VertexIndex k : nearest) {
+      const double d2 = squared_norm(in[k] - point);
+      const double best_corner_d2 = squared_norm(in[c[v]] - point);
+      if (d2 < best_corner_d2 || (d2 == best_corner_d2 && k < c[v])) c[v] = k;
     }
-    c[v] = best.corner;
   }
   Recomputed out{mesh.positions, {}, {}, 0, 0, 0, 0, {}, {}, 0};
   const auto count_reversed_now = [&](const std::vector<Vec3>& p) {
@@ -898,7 +905,7 @@ struct PassState {
     for (const auto v : mesh.vertices()) {
       const auto i = static_cast<VertexIndex>(v.idx());
       correspondence[i] =
-          role_of(i, s) != LengthRole::kFree ? i : numeric::land_near(s.stars(), to_vec3(mesh.point(v))).corner;
+          role_of(i, s) != LengthRole::kFree ? i : s.nearest_corner(to_vec3(mesh.point(v)));
     }
     for ([[maybe_unused]] const auto f : mesh.faces()) ++live_faces;
     targets = length_targets(s.area(), live_faces);
