@@ -19,16 +19,21 @@ StarLanding land_on_star(const SurfaceStars& stars, const Vec3& q, VertexIndex j
       landed = &t;
     }
   }
-  if (landed == nullptr) return best;
-  double corner_distance2 = std::numeric_limits<double>::infinity();
-  for (const VertexIndex k : *landed) {
-    const double d2 = squared_norm(p[k] - best.point);
-    if (d2 < corner_distance2 || (d2 == corner_distance2 && k < best.corner)) {
-      best.corner = k;
-      corner_distance2 = d2;
+  if (landed != nullptr) best.corner = nearest_corner_of(*landed, best.point, p);
+  return best;
+}
+
+VertexIndex nearest_corner_of(const Triangle& t, const Vec3& point, const std::vector<Vec3>& p) {
+  VertexIndex corner = t[0];
+  double best = squared_norm(p[t[0]] - point);
+  for (std::size_t k = 1; k < 3; ++k) {
+    const double d2 = squared_norm(p[t[k]] - point);
+    if (d2 < best || (d2 == best && t[k] < corner)) {
+      corner = t[k];
+      best = d2;
     }
   }
-  return best;
+  return corner;
 }
 
 }  // namespace mesh567::numeric

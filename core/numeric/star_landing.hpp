@@ -14,6 +14,10 @@ struct StarLanding {
   VertexIndex corner = 0;     //!< the landing triangle's corner nearest to point
 };
 
+//! Of t's corners, the one nearest to `point` (squared_norm(p[k] - point)), the smaller index on a tie:
+//! the *corner* a point landed on triangle t belongs to (ALGORITHM.md §0.3).
+VertexIndex nearest_corner_of(const Triangle& t, const Vec3& point, const std::vector<Vec3>& p);
+
 //! SurfaceStars::project(q, j) (the same point and squared distance, the earlier triangle on a tie), and
 //! the corner of the triangle it chose with the smallest squared_norm(corner - point), the smaller index
 //! on a tie. Precondition: j has a star triangle. O(star size).

@@ -7,6 +7,7 @@
 #include "core/canonical_triangle.hpp"
 #include "core/feature_vertices.hpp"
 #include "core/numeric/face_geometry.hpp"
+#include "core/numeric/star_landing.hpp"
 
 namespace mesh567 {
 namespace {
@@ -41,18 +42,7 @@ InputSurface::InputSurface(const TriangleSoup& soup, const ValidationReport& val
 
 VertexIndex InputSurface::nearest_corner(const Vec3& q) const {
   const metrics::NearestTriangle nearest = triangles_.nearest(q);
-  const Triangle& t = corners_[nearest.triangle];
-  const std::vector<Vec3>& p = positions();
-  VertexIndex corner = t[0];
-  double best = squared_norm(p[t[0]] - nearest.point);
-  for (std::size_t k = 1; k < 3; ++k) {
-    const double d = squared_norm(p[t[k]] - nearest.point);
-    if (d < best || (d == best && t[k] < corner)) {
-      best = d;
-      corner = t[k];
-    }
-  }
-  return corner;
+  return numeric::nearest_corner_of(corners_[nearest.triangle], nearest.point, positions());
 }
 
 }  // namespace mesh567
