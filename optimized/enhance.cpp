@@ -95,7 +95,7 @@ bool is_safe(std::span<const Triangle> faces, Index v, const Vec3& x, VertexInde
 }
 
 // The flip passes (§5.5.1) of one enhancement: run(true) makes one under the current positions and
-// correspondences and counts its flips and repair flips in the result; run(false) is the last pass (§5.5),
+// correspondences and counts its flips, repair flips and cap flips in the result; run(false) is the last pass (§5.5),
 // without rule 6's regularity branch. Each flip is recorded in `changes`.
 class FlipPass {
  public:
@@ -148,6 +148,7 @@ class FlipPass {
       ++valence_[o2];
       ++result.flips;
       if (verdict == Verdict::kRepairs) ++result.repair_flips;
+      if (verdict == Verdict::kCaps) ++result.cap_flips;
     }
   }
 
@@ -214,9 +215,9 @@ class FlipPass {
     return may_be_inverted_[slot] != 0;
   }
 
-  enum class Verdict { kRefused, kImproves, kRepairs };
+  enum class Verdict { kRefused, kImproves, kRepairs, kCaps };
 
-  // Rules 1-6 of §5.5.1, or a repair flip's tests, for the edge of h = x -> y.
+  // Rules 1-6 of §5.5.1, or a repair or cap flip's tests, for the edge of h = x -> y.
   Verdict judge(Index h) {
     const Index x = mesh_.tail(h), y = mesh_.tip(h), o1 = mesh_.opposite(h);
     const Index o2 = mesh_.opposite(HalfEdgeMesh::twin(h));
@@ -235,8 +236,16 @@ class FlipPass {
     }
     if (mesh_.find_halfedge(o1, o2) != kInvalid) return Verdict::kRefused;
     const Vec3 m1 = normal(g1), m2 = normal(g2);
+    const bool cap1 = !repair && numeric::is_cap(mesh_.position(o1), mesh_.position(x), mesh_.position(y));
+    const bool cap2 = !repair && numeric::is_cap(mesh_.position(o2), mesh_.position(y), mesh_.position(x));
     if (repair) {
       if (!(dot(m1, m2) >= flatness_)) return Verdict::kRefused;
+    } else if (cap1 != cap2) {
+      // The cap's normal is left out: the other face's stands for the surface.
+      const Vec3 n = cap1 ? normal(f2) : normal(f1);
+      if (!(dot(m1, m2) >= flatness_) || !(dot(m1, n) >= flatness_) || !(dot(m2, n) >= flatness_)) {
+        return Verdict::kRefused;
+      }
     } else {
       const Vec3 n1 = normal(f1), n2 = normal(f2);
       if (!(dot(n1, n2) >= flatness_)) return Verdict::kRefused;
@@ -245,7 +254,8 @@ class FlipPass {
       }
     }
     if (!acceptable(g1) || !acceptable(g2)) return Verdict::kRefused;
-    return repair ? Verdict::kRepairs : Verdict::kImproves;
+    if (repair) return Verdict::kRepairs;
+    return cap1 != cap2 ? Verdict::kCaps : Verdict::kImproves;
   }
 
   HalfEdgeMesh& mesh_;

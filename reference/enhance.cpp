@@ -115,9 +115,15 @@ FaceShape shape(const Mesh& mesh, const Triangle& face) {
           numeric::is_degenerate(p[0], p[1], p[2])};
 }
 
-enum class FlipVerdict { kRefused, kImproves, kRepairs };
+enum class FlipVerdict { kRefused, kImproves, kRepairs, kCaps };
 
-//! ALGORITHM.md 5.5.1 rules 1-6, or the repair flip's tests, for edge (x, y) with faces (x, y, o1) and
+//! Whether face (apex, a, b) is a cap at its corner `apex` (ALGORITHM.md 0.3).
+bool is_cap(const Mesh& mesh, VertexIndex apex, VertexIndex a, VertexIndex b) {
+  const std::array<Vec3, 3> p = corners_at(mesh, {apex, a, b});
+  return numeric::is_cap(p[0], p[1], p[2]);
+}
+
+//! ALGORITHM.md 5.5.1 rules 1-6, or the repair or cap flip's tests, for edge (x, y) with faces (x, y, o1) and
 //! (y, x, o2); rule 6's regularity branch only when `regularise` (every pass but the last).
 FlipVerdict judge_flip(const Mesh& mesh, VertexIndex x, VertexIndex y, VertexIndex o1, VertexIndex o2,
                        const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
@@ -132,13 +138,20 @@ FlipVerdict judge_flip(const Mesh& mesh, VertexIndex x, VertexIndex y, VertexInd
   if (g1.degenerate || g2.degenerate) return FlipVerdict::kRefused;
   const bool repair = inverted(mesh, {x, y, o1}, correspondence, inversion) ||
                       inverted(mesh, {y, x, o2}, correspondence, inversion);
+  const bool cap1 = !repair && is_cap(mesh, o1, x, y);
+  const bool cap2 = !repair && is_cap(mesh, o2, y, x);
+  const auto flat = [&](const Vec3& m, const Vec3& n) { return dot(m, n) >= flatness; };
   if (repair) {
-    if (!(dot(g1.normal, g2.normal) >= flatness)) return FlipVerdict::kRefused;
+    if (!flat(g1.normal, g2.normal)) return FlipVerdict::kRefused;
   } else {
-    if (!(dot(f1.normal, f2.normal) >= flatness)) return FlipVerdict::kRefused;
-    for (const FaceShape* g : {&g1, &g2}) {
-      if (!(dot(g->normal, f1.normal) >= flatness) || !(dot(g->normal, f2.normal) >= flatness)) {
-        return FlipVerdict::kRefused;
+    if (cap1 != cap2) {
+      // Rule 4 against the face that is not a cap only.
+      const Vec3& n = cap1 ? f2.normal : f1.normal;
+      if (!flat(g1.normal, g2.normal) || !flat(g1.normal, n) || !flat(g2.normal, n)) return FlipVerdict::kRefused;
+    } else {
+      if (!flat(f1.normal, f2.normal)) return FlipVerdict::kRefused;
+      for (const FaceShape* g : {&g1, &g2}) {
+        if (!flat(g->normal, f1.normal) || !flat(g->normal, f2.normal)) return FlipVerdict::kRefused;
       }
     }
     if (!(std::max(g1.largest_cosine, g2.largest_cosine) < std::max(f1.largest_cosine, f2.largest_cosine) ||
@@ -150,11 +163,12 @@ FlipVerdict judge_flip(const Mesh& mesh, VertexIndex x, VertexIndex y, VertexInd
       !acceptable(mesh, {o1, x, o2}, correspondence, normals, inversion)) {
     return FlipVerdict::kRefused;
   }
-  return repair ? FlipVerdict::kRepairs : FlipVerdict::kImproves;
+  if (repair) return FlipVerdict::kRepairs;
+  return cap1 != cap2 ? FlipVerdict::kCaps : FlipVerdict::kImproves;
 }
 
 //! One flip pass (ALGORITHM.md 5.5.1): the vertex pairs that are edges at its start, ascending by
-//! (min, max); counts its flips and repair flips in `result`. `regularise` is false for the last pass (5.5).
+//! (min, max); counts its flips, repair flips and cap flips in `result`. `regularise` is false for the last pass (5.5).
 void flip_pass(Mesh& mesh, const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
                InversionCheck& inversion, double flatness, bool regularise, EnhanceResult& result) {
   std::vector<std::pair<VertexIndex, VertexIndex>> pairs;
@@ -177,6 +191,7 @@ void flip_pass(Mesh& mesh, const std::vector<VertexIndex>& correspondence, const
     mesh.flip(mesh.edge_handle(h));
     ++result.flips;
     if (verdict == FlipVerdict::kRepairs) ++result.repair_flips;
+    if (verdict == FlipVerdict::kCaps) ++result.cap_flips;
   }
 }
 

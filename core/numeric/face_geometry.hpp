@@ -4,6 +4,7 @@
 //! the results are then the same bits in every implementation built with -ffp-contract=off.
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/vec3.hpp"
 
@@ -40,5 +41,17 @@ inline bool is_degenerate(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
 //! cosines dot(u, v) / sqrt(dot(u, u) * dot(v, v)), u = p[i+1] - p[i] and v = p[i+2] - p[i], taken as
 //! max(max(c0, c1), c2). Smaller is better shaped; 0.5 for an equilateral face (ALGORITHM.md 0.3).
 double largest_cosine(const Vec3& p0, const Vec3& p1, const Vec3& p2);
+
+//! The cosine bound of is_cap: cos 140 degrees, to three places.
+inline constexpr double kCapCosine = -0.766;
+
+//! True when the face (apex, a, b) is a cap at `apex`: dot(u, v) < kCapCosine * sqrt(dot(u, u) * dot(v, v))
+//! with u = a - apex, v = b - apex, so its angle there is above about 140 degrees; a zero side is no cap.
+//! The result does not depend on the order of a and b (ALGORITHM.md 0.3). A cap's normal says little about
+//! the surface: its apex is close to the side (a, b).
+inline bool is_cap(const Vec3& apex, const Vec3& a, const Vec3& b) {
+  const Vec3 u = a - apex, v = b - apex;
+  return dot(u, v) < kCapCosine * std::sqrt(dot(u, u) * dot(v, v));
+}
 
 }  // namespace mesh567::numeric

@@ -49,6 +49,9 @@ struct EnhanceResult {
   std::size_t flips = 0;
   //! The flips among them that replaced an inverted face (ALGORITHM.md 5.5.1, repair flips).
   std::size_t repair_flips = 0;
+  //! The flips among them whose flatness was judged against the face that is not a cap (ALGORITHM.md
+  //! 5.5.1, cap flips).
+  std::size_t cap_flips = 0;
   //! Short edges collapsed and long edges split by the length passes (ALGORITHM.md 5.5.0), each with the
   //! spoke flip it may need.
   std::size_t collapses = 0;
