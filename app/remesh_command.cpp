@@ -137,12 +137,14 @@ void run_remesh(RemeshArguments args) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   display.begin("measuring");
-  const MeshStats input_stats = compute_stats(input.soup);
-  const MeshStats output_stats = compute_stats(result.mesh);
+  // Each set of statistics sorts the mesh's face sides twice (seconds on million-face meshes): only what
+  // is printed or written is measured.
+  const std::optional<MeshStats> output_stats =
+      args.quiet && args.stats_json.empty() ? std::nullopt : std::optional(compute_stats(result.mesh));
   if (!args.stats_json.empty()) {
     nlohmann::json json;
-    json["input"] = to_json(input_stats);
-    json["output"] = to_json(output_stats);
+    json["input"] = to_json(compute_stats(input.soup));
+    json["output"] = to_json(*output_stats);
     if (input.repair) json["repair"] = to_json(*input.repair);
     json["stages"] = nlohmann::json::array();
     for (const StageReport& stage : result.stages) {
@@ -168,7 +170,7 @@ void run_remesh(RemeshArguments args) {
   }
   display.idle();
   if (!args.quiet) {
-    std::cout << to_text(output_stats) << "stop reason: " << result.stop_reason << "\n";
+    std::cout << to_text(*output_stats) << "stop reason: " << result.stop_reason << "\n";
   }
 }
 
