@@ -315,6 +315,7 @@ struct Recomputed {
   std::size_t flips = 0;
   std::size_t regularity_only_flips = 0;  // flips that rule 6 allows by the valences only
   std::size_t repair_flips = 0;           // flips that took an inverted face out (5.5.1)
+  std::size_t cap_flips = 0;              // flips judged flat against the face that is not a cap (5.5.1)
   std::vector<std::size_t> reversed;
   std::vector<std::size_t> inverted;
   std::size_t refused_as_inverted = 0;  // candidates and flips that only the inverted-face test refused
@@ -458,6 +459,13 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
   };
   std::size_t regularity_only_flips = 0;
   std::size_t repair_flips = 0;
+  std::size_t cap_flips = 0;
+  // 0.3's cap at corner o of face (o, a, b), written out again: the angle at o above about 140 degrees.
+  const auto cap = [](const Vec3& o, const Vec3& a, const Vec3& b) {
+    const Vec3 u = a - o;
+    const Vec3 v = b - o;
+    return dot(u, v) < -0.766 * std::sqrt(dot(u, u) * dot(v, v));
+  };
   // 5.5.1 on the directed-edge map.
   const auto flip_pass = [&](const std::vector<Vec3>& p, bool last) {
     std::vector<std::pair<VertexIndex, VertexIndex>> pairs;
@@ -488,8 +496,16 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
       const double beta = options.flip_flatness;
       // A repair flip (one old face inverted) asks only that the new faces be flat to each other.
       const bool repairs = inverted(faces[0], p) || inverted(faces[1], p);
+      // A cap flip (exactly one old face a cap at its opposite vertex, neither inverted) judges the new
+      // faces against the other old face only.
+      const bool cap1 = !repairs && cap(p[o1], p[x], p[y]);
+      const bool cap2 = !repairs && cap(p[o2], p[y], p[x]);
+      const bool caps = cap1 != cap2;
       if (repairs) {
         if (!(dot(unit[2], unit[3]) >= beta)) continue;
+      } else if (caps) {
+        const Vec3& other = cap1 ? unit[1] : unit[0];
+        if (!(dot(unit[2], unit[3]) >= beta && dot(unit[2], other) >= beta && dot(unit[3], other) >= beta)) continue;
       } else {
         if (!(dot(unit[0], unit[1]) >= beta)) continue;
         if (!(dot(unit[2], unit[0]) >= beta && dot(unit[2], unit[1]) >= beta && dot(unit[3], unit[0]) >= beta &&
@@ -516,8 +532,9 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
       }
       if (repairs) {
         ++repair_flips;
-      } else if (!raises_angle) {
-        ++regularity_only_flips;
+      } else {
+        if (caps) ++cap_flips;
+        if (!raises_angle) ++regularity_only_flips;
       }
       for (const auto& e : {std::pair{x, y}, {y, o1}, {o1, x}, {y, x}, {x, o2}, {o2, y}}) third.erase(e);
       third[{o2, y}] = o1;
@@ -566,7 +583,7 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
       if (d2 < best_corner_d2 || (d2 == best_corner_d2 && k < c[v])) c[v] = k;
     }
   }
-  Recomputed out{mesh.positions, {}, {}, 0, 0, 0, 0, {}, {}, 0};
+  Recomputed out{mesh.positions, {}, {}, 0, 0, 0, 0, 0, {}, {}, 0};
   const auto count_reversed_now = [&](const std::vector<Vec3>& p) {
     out.inverted.push_back(static_cast<std::size_t>(
         std::count_if(triangles.begin(), triangles.end(), [&](const Triangle& t) { return inverted(t, p); })));
@@ -632,6 +649,7 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
   out.triangles = triangles;
   out.regularity_only_flips = regularity_only_flips;
   out.repair_flips = repair_flips;
+  out.cap_flips = cap_flips;
   out.refused_as_inverted = refused_as_inverted;
   return out;
 }
@@ -695,8 +713,10 @@ void check_without_length_pass(const PipelineStart& start) {
   RC_ASSERT(recomputed.rejected_moves == result.rejected_moves);
   RC_ASSERT(recomputed.flips == result.flips);
   RC_ASSERT(recomputed.repair_flips == result.repair_flips);
+  RC_ASSERT(recomputed.cap_flips == result.cap_flips);
   RC_CLASSIFY(recomputed.regularity_only_flips > 0, "flipped for regular valences only");
   RC_CLASSIFY(recomputed.repair_flips > 0, "flipped an inverted face away");
+  RC_CLASSIFY(recomputed.cap_flips > 0, "cap flip");
 
   // A run of k iterations has the positions of the first k iterations of a longer one (flips move
   // nothing); the moves of iteration k ran on the faces after its flip pass.
