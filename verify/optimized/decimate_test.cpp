@@ -10,7 +10,8 @@
 // vertices are all crease vertices, and CGAL's CAD meshes anchor, joint and u), the length pass's
 // collapses and splits (on by default and in half the generated options) the same on both sides, also
 // where it collapses crease vertices and free vertices into features (boxes crowded with crease vertices,
-// closed meshes at rigidity 0.9), with fixed vertices kept bitwise.
+// closed meshes at rigidity 0.9), with fixed vertices kept bitwise; and the hand-built fold that only a
+// repair flip takes out and cap that only a cap flip takes out (5.5.1) are taken out the same way.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
@@ -33,6 +34,7 @@
 #include "verify/support/folded_quad.hpp"
 #include "verify/support/mesh_invariants.hpp"
 #include "verify/support/sharp_box.hpp"
+#include "verify/support/standing_cap.hpp"
 
 namespace mesh567::optimized {
 namespace {
@@ -230,6 +232,7 @@ RC_GTEST_PROP(OptimizedEnhancement, MatchesReference, ()) {
   RC_CLASSIFY(enhanced.report.rejected_moves > 0, "some move rejected by the guard");
   RC_CLASSIFY(enhanced.report.flips > 0, "some edge flipped");
   RC_CLASSIFY(enhanced.report.repair_flips > 0, "some inverted face flipped away");
+  RC_CLASSIFY(enhanced.report.cap_flips > 0, "some cap flipped away");
   RC_CLASSIFY(enhanced.slid > 0, "crease vertices slid");
   RC_CLASSIFY(enhanced.report.collapses > 0, "some short edge collapsed");
   RC_CLASSIFY(enhanced.report.splits > 0, "some long edge split");
@@ -302,6 +305,31 @@ TEST(OptimizedEnhancement, RepairFlipMatchesReference) {
   EXPECT_EQ(verify::first_difference(opt.to_soup(), reference::to_soup(ref)), "");
   EXPECT_EQ(orr, rr);
   EXPECT_EQ(orr.repair_flips, 1U);
+}
+
+// verify/support/standing_cap: the cap only a cap flip takes out, and its squat variant, whose cap flip
+// the flatness against the face that is not a cap refuses, on both sides with no vertex moving (speed 0,
+// no length pass).
+TEST(OptimizedEnhancement, CapFlipMatchesReference) {
+  for (const bool squat : {false, true}) {
+    SCOPED_TRACE(squat ? "squat" : "standing");
+    const verify::StandingCap standing = verify::standing_cap(squat);
+    EnhanceOptions still;
+    still.speed = 0.0;
+    still.slide_speed = 0.0;
+    still.iterations = 1;
+    still.equalise_lengths = false;
+    still.flip_flatness = verify::kStandingCapFlatness;
+    const InputSurface surface(standing.mesh, -1.5);
+    reference::Mesh ref = reference::to_openmesh(standing.mesh);
+    HalfEdgeMesh opt = HalfEdgeMesh::from_soup(standing.mesh);
+    const EnhanceResult rr = reference::enhance(ref, surface, still);
+    const EnhanceResult orr = enhance(opt, surface, still);
+    EXPECT_EQ(verify::first_difference(opt.to_soup(), reference::to_soup(ref)), "");
+    EXPECT_EQ(orr, rr);
+    EXPECT_EQ(orr.cap_flips, squat ? 0U : 1U);
+    EXPECT_EQ(orr.flips, orr.cap_flips);
+  }
 }
 
 // CGAL's CAD meshes, where most vertices are crease vertices, through the pipeline's phases with its

@@ -11,7 +11,9 @@
 // properties run the whole reference pipeline (conversion, pinned decimation, enhancement); without the
 // length pass they recompute every flip pass and iteration from the formulas of ALGORITHM.md 5.4-5.5,
 // bit for bit, and with it they check the promises of 5.6 after every number of iterations. On a
-// decimated mesh the length pass makes the edge lengths measurably more even.
+// decimated mesh the length pass makes the edge lengths measurably more even. Hand-built, a fold that only
+// a repair flip takes out, a cap that only a cap flip takes out, and a cap whose flip the flatness
+// against the face that is not a cap refuses (5.5.1).
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
@@ -53,6 +55,7 @@
 #include "verify/support/inverted_faces.hpp"
 #include "verify/support/mesh_invariants.hpp"
 #include "verify/support/sharp_box.hpp"
+#include "verify/support/standing_cap.hpp"
 #include "verify/support/surface_distance.hpp"
 
 namespace mesh567::reference {
@@ -1362,6 +1365,109 @@ TEST(Enhance, RepairFlipTakesOutAFoldThatTheShapeRulesRefuse) {
   for (std::size_t v = 0; v < after.positions.size(); ++v) {
     EXPECT_LE(norm(after.positions[v] - folded.input.positions[v]), 1e-12) << "vertex " << v;
   }
+}
+
+//! The unit normals (canonical corners) of a standing cap's faces (x, y, o1), the cap, and (y, x, o2), the
+//! other face, and of the two a flip of (x, y) makes, (o2, y, o1) and (o1, x, o2).
+struct CapNormals {
+  Vec3 cap, other, first, second;
+};
+
+CapNormals cap_normals(const verify::StandingCap& c) {
+  const auto normal = [&](Triangle t) {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    const std::vector<Vec3>& p = c.mesh.positions;
+    return numeric::unit_normal(p[t[0]], p[t[1]], p[t[2]]);
+  };
+  return {normal({c.x, c.y, c.o1}), normal({c.y, c.x, c.o2}), normal({c.o2, c.y, c.o1}), normal({c.o1, c.x, c.o2})};
+}
+
+//! The corners of `soup`'s faces at which they are caps (ALGORITHM.md 0.3).
+std::size_t cap_corners(const TriangleSoup& soup) {
+  std::size_t count = 0;
+  for (const Triangle& t : soup.triangles) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::vector<Vec3>& p = soup.positions;
+      count += numeric::is_cap(p[t[k]], p[t[(k + 1) % 3]], p[t[(k + 2) % 3]]) ? 1U : 0U;
+    }
+  }
+  return count;
+}
+
+bool has_edge(const TriangleSoup& soup, VertexIndex a, VertexIndex b) {
+  return std::any_of(soup.triangles.begin(), soup.triangles.end(), [&](const Triangle& t) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (t[k] == a && t[(k + 1) % 3] == b) return true;
+    }
+    return false;
+  });
+}
+
+//! One flip pass alone, at the flatness standing_cap was measured against: with speed 0 and no length
+//! pass no vertex moves (each is on its own input surface), and only the last pass follows.
+EnhanceOptions flip_pass_only() {
+  EnhanceOptions options;
+  options.speed = 0.0;
+  options.slide_speed = 0.0;
+  options.iterations = 1;
+  options.equalise_lengths = false;
+  options.flip_flatness = verify::kStandingCapFlatness;
+  return options;
+}
+
+// verify/support/standing_cap: the cap stands 110 degrees out of the plane of the face across its edge, so
+// rule 4 (which wants the two old faces flat to each other) refuses the edge, while the two faces its flip
+// makes lie close to that other face; nothing else in the split icosahedron may flip (its faces are nearly
+// equilateral, its valence-5 vertices apart). Only the cap flip takes the cap out.
+TEST(Enhance, CapFlipTakesOutACapThatRuleFourRefuses) {
+  const verify::StandingCap standing = verify::standing_cap(false);
+  const TriangleSoup& shape = standing.mesh;
+  ASSERT_TRUE(validate(shape).valid);
+  ASSERT_TRUE(is_567(shape));
+  ASSERT_EQ(cap_corners(shape), 1U);
+  ASSERT_TRUE(numeric::is_cap(shape.positions[standing.o1], shape.positions[standing.x], shape.positions[standing.y]));
+  const EnhanceOptions options = flip_pass_only();
+  const CapNormals n = cap_normals(standing);
+  ASSERT_LT(dot(n.cap, n.other), options.flip_flatness);
+  ASSERT_GE(dot(n.first, n.second), options.flip_flatness);
+  ASSERT_GE(dot(n.first, n.other), options.flip_flatness);
+  ASSERT_GE(dot(n.second, n.other), options.flip_flatness);
+
+  Mesh mesh = to_openmesh(shape);
+  const EnhanceResult result = enhance(mesh, InputSurface(shape, -1.5), options);
+  const TriangleSoup after = to_soup(mesh);
+  EXPECT_EQ(result.flips, 1U);
+  EXPECT_EQ(result.cap_flips, 1U);
+  EXPECT_EQ(result.repair_flips, 0U);
+  EXPECT_TRUE(validate(after).valid);
+  EXPECT_TRUE(is_567(after));
+  EXPECT_EQ(after.positions, shape.positions);
+  EXPECT_FALSE(has_edge(after, standing.x, standing.y));
+  EXPECT_TRUE(has_edge(after, standing.o1, standing.o2));
+  EXPECT_EQ(cap_corners(after), 0U);
+}
+
+// The same cap with o2 moved towards (x, y) in its face's plane (135 degrees at o2: no cap): the faces the
+// flip would make are still flat to each other, but steeper than the flatness allows against (y, x, o2),
+// the face that is not a cap, so the cap flip refuses, and the mesh stays as it is.
+TEST(Enhance, CapFlipRefusesFacesSteepAgainstTheFaceThatIsNotACap) {
+  const verify::StandingCap standing = verify::standing_cap(true);
+  const TriangleSoup& shape = standing.mesh;
+  ASSERT_TRUE(validate(shape).valid);
+  ASSERT_EQ(cap_corners(shape), 1U);
+  ASSERT_TRUE(numeric::is_cap(shape.positions[standing.o1], shape.positions[standing.x], shape.positions[standing.y]));
+  const EnhanceOptions options = flip_pass_only();
+  const CapNormals n = cap_normals(standing);
+  ASSERT_LT(dot(n.cap, n.other), options.flip_flatness);
+  ASSERT_GE(dot(n.first, n.second), options.flip_flatness);
+  ASSERT_LT(std::min(dot(n.first, n.other), dot(n.second, n.other)), options.flip_flatness);
+
+  Mesh mesh = to_openmesh(shape);
+  const TriangleSoup before = to_soup(mesh);
+  const EnhanceResult result = enhance(mesh, InputSurface(shape, -1.5), options);
+  EXPECT_EQ(result.flips, 0U);
+  EXPECT_EQ(result.cap_flips, 0U);
+  EXPECT_EQ(to_soup(mesh), before);
 }
 
 TEST(Enhance, UnreferencedInputVertexIsNeverACorrespondence) {
