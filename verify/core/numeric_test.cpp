@@ -1,6 +1,6 @@
 // The shared numeric kernel: plane quadrics measure squared distance, their optimum is the planes'
 // intersection, and the closest point on a triangle agrees with an independent brute force in every
-// Voronoi region.
+// Voronoi region; a cap is a face with an angle above about 140 degrees at the corner asked about.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
@@ -172,6 +172,51 @@ TEST(FaceGeometry, DegeneracyIsScaleInvariant) {
     EXPECT_FALSE(is_degenerate(Vec3{0, 0, 0} * scale, Vec3{1, 0, 0} * scale, Vec3{0, 1, 0} * scale));
     EXPECT_TRUE(is_degenerate(Vec3{0, 0, 0} * scale, Vec3{1, 0, 0} * scale, Vec3{0.5, 1e-8, 0} * scale));
   }
+}
+
+// ALGORITHM.md 0.3: a cap is a face whose angle at the given corner is above about 140 degrees
+// (cos 140 = -0.766); the corners here are at several scales and off the coordinate planes.
+TEST(FaceGeometry, CapIsAnAngleAboveAbout140Degrees) {
+  const double pi = std::acos(-1.0);
+  const Vec3 apex{0.3, -0.2, 0.7};
+  for (const double scale : {1e-3, 1.0, 1e3}) {
+    const auto side = [&](double degrees) {
+      const double t = degrees * pi / 180.0;
+      return apex + scale * Vec3{std::cos(t), std::sin(t) * 0.6, std::sin(t) * 0.8};
+    };
+    const Vec3 a = apex + scale * Vec3{1.0, 0.0, 0.0};
+    EXPECT_TRUE(is_cap(apex, a, side(150.0))) << scale;
+    EXPECT_TRUE(is_cap(apex, side(150.0), a)) << scale;
+    EXPECT_TRUE(is_cap(apex, a, 3.0 * side(179.0) - 2.0 * apex)) << scale;  // a longer side changes nothing
+    EXPECT_FALSE(is_cap(apex, a, side(130.0))) << scale;
+    EXPECT_FALSE(is_cap(apex, side(130.0), a)) << scale;
+    EXPECT_FALSE(is_cap(apex, a, side(90.0))) << scale;
+    // A zero side has no angle: dot(u, v) = 0 is not below 0.
+    EXPECT_FALSE(is_cap(apex, apex, side(150.0))) << scale;
+    EXPECT_FALSE(is_cap(apex, side(150.0), apex)) << scale;
+    EXPECT_FALSE(is_cap(apex, apex, apex)) << scale;
+  }
+}
+
+// Faces built with a given angle at o (10 to 180 degrees, any lengths, any plane): a cap exactly when
+// the angle is above acos(-0.766), away from that boundary; and the same whichever of a and b comes first,
+// bit for bit (the products and sums are the same ones).
+RC_GTEST_PROP(FaceGeometry, CapIsSymmetricAndMatchesTheAngle, ()) {
+  const Vec3 o = *point(), a = *point(), other = *point();
+  const Vec3 u = a - o;
+  const Vec3 w = cross(u, other - o);
+  RC_PRE(norm(u) > 0.1 && norm(w) > 0.1 * norm(u));
+  // (At full size: inRange draws near its lower end at the small sizes rapidcheck starts with.)
+  const double degrees = *rc::gen::resize(100, rc::gen::inRange(1000, 18001)) / 100.0;
+  const double t = degrees * std::acos(-1.0) / 180.0;
+  const double length = *rc::gen::inRange(1, 1000) / 100.0;
+  const Vec3 across = cross(w, u) / norm(cross(w, u));  // in the plane of u and other, at right angles to u
+  const Vec3 b = o + length * (std::cos(t) * (u / norm(u)) + std::sin(t) * across);
+  RC_ASSERT(is_cap(o, a, b) == is_cap(o, b, a));
+  const double bound = std::acos(-0.766) * 180.0 / std::acos(-1.0);
+  if (degrees > bound + 1e-6) RC_ASSERT(is_cap(o, a, b));
+  if (degrees < bound - 1e-6) RC_ASSERT(!is_cap(o, a, b));
+  RC_CLASSIFY(is_cap(o, a, b), "cap");
 }
 
 // The header comments are the specification a second implementation follows; these restate them
