@@ -188,7 +188,7 @@ class Decimator {
       std::array<Index, 3> sorted = c;
       std::sort(sorted.begin(), sorted.end());
       faces[count++] = {sorted, c};
-      g = mesh_.rotate(g);
+      g = mesh_.rotate_back(g);
     } while (g != start);
     std::sort(faces.begin(), faces.begin() + static_cast<std::ptrdiff_t>(count),
               [](const StarFace& l, const StarFace& r) { return l.sorted < r.sorted; });
@@ -227,19 +227,20 @@ class Decimator {
     return {landing.point, landing.correspondence};
   }
 
-  // A vertex's neighbours in orientation order: its faces are (v, ring[k], ring[k + 1 mod n]).
+  // A vertex's neighbours in clockwise order (rotate_back: one load per step): its faces are
+  // (v, ring[k + 1 mod n], ring[k]).
   struct Ring {
     std::array<Index, 16> vertex{};
     std::size_t size = 0;
   };
-  Ring ring_of(Index v) const {
+  // `start`: any outgoing half-edge of the vertex (a known one saves the cold look-up of out(v)).
+  Ring ring_of_out(Index start) const {
     Ring ring;
-    const Index start = mesh_.out(v);
     Index g = start;
     do {
       MESH567_OPT_ASSERT(ring.size < ring.vertex.size(), "valence above 16 during decimation");
       ring.vertex[ring.size++] = mesh_.tip(g);
-      g = mesh_.rotate(g);
+      g = mesh_.rotate_back(g);
     } while (g != start);
     return ring;
   }
@@ -249,8 +250,8 @@ class Decimator {
   bool geometry_ok(Index a, const Ring& ring_a, Index b, const Ring& ring_b, const Vec3& p) const {
     for (const auto& [centre, other, ring] : {std::tuple{a, b, &ring_a}, std::tuple{b, a, &ring_b}}) {
       for (std::size_t k = 0; k < ring->size; ++k) {
-        const Index x = ring->vertex[k];
-        const Index y = ring->vertex[k + 1 == ring->size ? 0 : k + 1];
+        const Index x = ring->vertex[k + 1 == ring->size ? 0 : k + 1];
+        const Index y = ring->vertex[k];
         if (x == other || y == other) continue;
         const std::array<Index, 3> c = canonical(centre, x, y);
         const Vec3& before0 = position(c[0]);
@@ -322,8 +323,8 @@ class Decimator {
     const Index a = mesh_.tail(h);
     const Index b = mesh_.tip(h);
     if (!valences_allow(h)) return result;
-    const Ring ring_a = ring_of(a);
-    const Ring ring_b = ring_of(b);
+    const Ring ring_a = ring_of_out(h);
+    const Ring ring_b = ring_of_out(HalfEdgeMesh::twin(h));
     if (common_neighbours(ring_a, ring_b) != 2) return result;
     const Quadric q = quadrics_[a] + quadrics_[b];
     if (pinned(a) && pinned(b) && !crease_slides(q, position(a), position(b), options_.slide_tolerance)) return result;
@@ -433,14 +434,18 @@ class Decimator {
   // Region membership is one bit per vertex, set for the region's few vertices and cleared when the next
   // region begins: the 2-ring that collect_near asks about then costs a bit in an array that stays in
   // cache instead of a cold cache line per vertex.
+  // Each region vertex comes with an outgoing half-edge to start its walk from: the caller usually has
+  // one at hand, and out(v) is a cold load.
   void begin_region() {
     for (const Index v : region_) in_region_[v >> 6U] &= ~(std::uint64_t{1} << (v & 63U));
     region_.clear();
+    region_out_.clear();
   }
-  void add_to_region(Index v) {
+  void add_to_region(Index v, Index out) {
     if (in_region(v)) return;
     in_region_[v >> 6U] |= std::uint64_t{1} << (v & 63U);
     region_.push_back(v);
+    region_out_.push_back(out);
   }
   bool in_region(Index v) const { return ((in_region_[v >> 6U] >> (v & 63U)) & 1U) != 0; }
 
@@ -459,16 +464,20 @@ class Decimator {
     const auto passes = [](unsigned dv, unsigned dw) {
       return !kRule1Only || collapse_valences_allowed(dv, dw, 6, 6);
     };
-    for (const Index v : region_) {
+    for (std::size_t i = 0; i < region_.size(); ++i) {
+      const Index v = region_[i];
       const unsigned dv = valence_[v];
       if (kRule1Only && !collapse_valences_allowed(dv, 5, 6, 6)) continue;
-      const Index start = mesh_.out(v);
+      // dv steps (the cached valence): the loop's branches then do not wait for the walk's loads, and
+      // the processor runs ahead into the next vertex's walk.
+      const Index start = region_out_[i];
       Index g = start;
-      do {
+      for (unsigned k = 0; k < dv; ++k) {
         const Index w = mesh_.tip(g);
         if ((!in_region(w) || v < w) && passes(dv, valence_[w])) near_.push_back(HalfEdgeMesh::edge(g));
-        g = mesh_.rotate(g);
-      } while (g != start);
+        g = mesh_.rotate_back(g);
+      }
+      MESH567_OPT_ASSERT(g == start, "cached valence differs from the vertex's fan");
     }
     const std::size_t inner = near_.size();
     for (const Index u : opposite_of) {
@@ -476,7 +485,7 @@ class Decimator {
       Index g = start;
       do {
         const Index rim = mesh_.next(g);
-        g = mesh_.rotate(g);
+        g = mesh_.rotate_back(g);
         const Index x = mesh_.tail(rim);
         const Index y = mesh_.tip(rim);
         if (in_region(x) || in_region(y) || !passes(valence_[x], valence_[y])) continue;
@@ -494,12 +503,12 @@ class Decimator {
   // factor.
   void collect_after_collapse(Index s, Index u1, Index u2) {
     begin_region();
-    add_to_region(s);
     const Index start = mesh_.out(s);
+    add_to_region(s, start);
     Index g = start;
     do {
-      add_to_region(mesh_.tip(g));
-      g = mesh_.rotate(g);
+      add_to_region(mesh_.tip(g), HalfEdgeMesh::twin(g));
+      g = mesh_.rotate_back(g);
     } while (g != start);
     const std::array<Index, 2> opposite{u1, u2};
     collect_near<true>(opposite);
@@ -509,16 +518,16 @@ class Decimator {
   // opposite them. Apart from (x, y) becoming (o1, o2) it is the same set before and after the flip.
   void collect_around_flip(const std::array<Index, 4>& quad) {
     begin_region();
-    for (const Index v : quad) add_to_region(v);
+    for (const Index v : quad) add_to_region(v, mesh_.out(v));
     collect_near<false>(quad);
   }
 
-  void dequeue_around(Index v) {
-    const Index start = mesh_.out(v);
+  // Dequeues every edge of the tail of `start`.
+  void dequeue_around(Index start) {
     Index g = start;
     do {
       queue_.erase(HalfEdgeMesh::edge(g));
-      g = mesh_.rotate(g);
+      g = mesh_.rotate_back(g);
     } while (g != start);
   }
 
@@ -530,8 +539,8 @@ class Decimator {
     const Index u1 = mesh_.opposite(h);
     const Index u2 = mesh_.opposite(HalfEdgeMesh::twin(h));
     const Index survivor = evaluation.placement.keeps_b ? b : a;
-    dequeue_around(a);
-    dequeue_around(b);
+    dequeue_around(h);
+    dequeue_around(HalfEdgeMesh::twin(h));
     const int merged = valence_[a] + valence_[b] - 4;
     quadrics_[survivor] = quadrics_[a] + quadrics_[b];
     slack_[survivor] = numeric::merged_slack(slack_[a], slack_[b], quadrics_[survivor]);
@@ -625,7 +634,7 @@ class Decimator {
       Index g = start;
       do {
         if (mesh_.tip(g) > a) larger.push_back(mesh_.tip(g));
-        g = mesh_.rotate(g);
+        g = mesh_.rotate_back(g);
       } while (g != start);
       std::sort(larger.begin(), larger.end());
       for (const Index b : larger) order.emplace_back(a, b);
@@ -681,6 +690,7 @@ class Decimator {
   EdgeQueue<Queued> queue_;
   std::vector<std::uint64_t> in_region_;  // bit v: v is in region_
   std::vector<Index> region_;
+  std::vector<Index> region_out_;  // an outgoing half-edge of each vertex of region_
   std::vector<Index> near_;
   std::vector<Evaluation> evaluations_;
 };

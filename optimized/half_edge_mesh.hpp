@@ -73,6 +73,9 @@ class HalfEdgeMesh {
   //! The next outgoing half-edge around h's tail in orientation (counter-clockwise) order: if h is
   //! v -> x_i, the result is v -> x_{i+1}, where (v, x_i, x_{i+1}) is h's face.
   Index rotate(Index h) const { return prev(h) ^ 1U; }
+  //! rotate's inverse, clockwise: if h is v -> x_i, the result is v -> x_{i-1}. One load (next of the
+  //! twin) where rotate makes two dependent ones, for walks whose direction does not matter.
+  Index rotate_back(Index h) const { return he_next_[h ^ 1U]; }
   Index face_halfedge(Index f) const { return f_halfedge_[f]; }
 
   bool vertex_live(Index v) const { return v_halfedge_[v] != kInvalid; }
