@@ -4,11 +4,17 @@
 #include <utility>
 
 #include "core/canonical_triangle.hpp"
+#include "core/feature_vertices.hpp"
 #include "core/numeric/face_geometry.hpp"
 
 namespace mesh567 {
 
 std::vector<std::optional<CreaseEnds>> crease_vertices(const TriangleSoup& input_surface, double rigidity) {
+  return crease_vertices(input_surface, rigidity, feature_vertices(input_surface, rigidity));
+}
+
+std::vector<std::optional<CreaseEnds>> crease_vertices(const TriangleSoup& input_surface, double rigidity,
+                                                       const std::vector<bool>& features) {
   // Each face's unit normal under both of its half-edges' undirected keys: after sorting, the two faces
   // of an edge are adjacent entries.
   struct Side {
@@ -17,14 +23,15 @@ std::vector<std::optional<CreaseEnds>> crease_vertices(const TriangleSoup& input
     Vec3 normal;
   };
   std::vector<Side> sides;
-  sides.reserve(3 * input_surface.triangles.size());
   for (const Triangle& face : input_surface.triangles) {
     const Triangle t = canonical(face);
+    if (!features[t[0]] && !features[t[1]] && !features[t[2]]) continue;
     const Vec3 n = numeric::unit_normal(input_surface.positions[t[0]], input_surface.positions[t[1]],
                                         input_surface.positions[t[2]]);
     for (std::size_t k = 0; k < 3; ++k) {
       const VertexIndex u = t[k], w = t[(k + 1) % 3];
-      sides.push_back({std::min(u, w), std::max(u, w), n});
+      // In a closed manifold the other face of the side has the same two ends, so it is kept too.
+      if (features[u] && features[w]) sides.push_back({std::min(u, w), std::max(u, w), n});
     }
   }
   std::sort(sides.begin(), sides.end(),

@@ -21,4 +21,10 @@ using CreaseEnds = std::array<VertexIndex, 2>;
 //! exactly two faces, validate()), indices in range. O(F log F).
 std::vector<std::optional<CreaseEnds>> crease_vertices(const TriangleSoup& input_surface, double rigidity);
 
+//! The same for a caller that has `features` = feature_vertices(input_surface, rigidity) at hand: both
+//! ends of a crease edge are feature vertices, so only the sides between two of them are paired up (on a
+//! smooth scan, none).
+std::vector<std::optional<CreaseEnds>> crease_vertices(const TriangleSoup& input_surface, double rigidity,
+                                                       const std::vector<bool>& features);
+
 }  // namespace mesh567
