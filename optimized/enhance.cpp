@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstddef>
+#include <cstring>
+#include <limits>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -33,33 +35,63 @@ namespace {
 // correspondence a few, starting a thread a few tens.
 constexpr std::size_t kMinVerticesPerThread = 256;
 
-// faces := the canonical corners (§0.3) of the faces around v, so that the guard's tests walk the star
-// once per vertex instead of once per test.
-void faces_around(const HalfEdgeMesh& mesh, Index v, std::vector<Triangle>& faces) {
+// faces := the canonical corners (§0.3) of the faces around v, slots := their face slots, so that the
+// guard's tests walk the star once per vertex instead of once per test.
+void faces_around(const HalfEdgeMesh& mesh, Index v, std::vector<Triangle>& faces, std::vector<Index>& slots) {
   faces.clear();
+  slots.clear();
   const Index first = mesh.out(v);
   Index h = first;
   do {
     faces.push_back(canonical(Triangle{v, mesh.tip(h), mesh.opposite(h)}));
+    slots.push_back(mesh.face(h));
     h = mesh.rotate(h);
   } while (h != first);
 }
 
-// The worst shape (largest_cosine, §0.3) of `faces` (around v) with v at x and the others at `current`.
-double worst_cosine(std::span<const Triangle> faces, Index v, const Vec3& x, const std::vector<Vec3>& current) {
+// The shapes (largest_cosine, §0.3, canonical corners) of the faces at the current positions, by face
+// slot, computed when first asked for and kept until a corner moves or the slot gets another face: the
+// acceptance pass asks for the star of every vertex, so each face three times, and the flip pass for both
+// faces of every edge it judges. A kept value is the same function of the same inputs, so the same bits.
+// NaN marks an unknown value (largest_cosine of finite corners is never NaN; if it were, it would only be
+// computed again).
+class ShapeCache {
+ public:
+  //! Forgets every value; `slots` is the mesh's face slot count.
+  void reset(Index slots) { value_.assign(slots, std::numeric_limits<double>::quiet_NaN()); }
+  //! The shape of the face in `slot`, canonical corners p0, p1, p2 at the current positions.
+  double at(Index slot, const Vec3& p0, const Vec3& p1, const Vec3& p2) {
+    double& value = value_[slot];
+    if (std::isnan(value)) value = numeric::largest_cosine(p0, p1, p2);
+    return value;
+  }
+  void set(Index slot, double value) { value_[slot] = value; }
+  void forget(Index slot) { value_[slot] = std::numeric_limits<double>::quiet_NaN(); }
+
+ private:
+  std::vector<double> value_;
+};
+
+// The worst shape (largest_cosine, §0.3) of `faces` (around v, in `slots`) at the current positions.
+double worst_cosine(std::span<const Triangle> faces, std::span<const Index> slots, const std::vector<Vec3>& current,
+                    ShapeCache& shapes) {
   double worst = 0.0;
-  const auto at = [&](Index w) -> const Vec3& { return w == v ? x : current[w]; };
-  for (const Triangle& t : faces) worst = std::max(worst, numeric::largest_cosine(at(t[0]), at(t[1]), at(t[2])));
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    const Triangle& t = faces[i];
+    worst = std::max(worst, shapes.at(slots[i], current[t[0]], current[t[1]], current[t[2]]));
+  }
   return worst;
 }
 
 // Whether every face of `faces` (around v) with v at x has largest_cosine at most `limit`: the faces
-// after the first that exceeds it need not be computed.
+// after the first that exceeds it need not be computed. When it returns true, shapes[i] is face i's.
 bool no_worse_than(std::span<const Triangle> faces, Index v, const Vec3& x, const std::vector<Vec3>& current,
-                   double limit) {
+                   double limit, std::vector<double>& shapes) {
   const auto at = [&](Index w) -> const Vec3& { return w == v ? x : current[w]; };
+  shapes.clear();
   return std::all_of(faces.begin(), faces.end(), [&](const Triangle& t) {
-    return numeric::largest_cosine(at(t[0]), at(t[1]), at(t[2])) <= limit;
+    shapes.push_back(numeric::largest_cosine(at(t[0]), at(t[1]), at(t[2])));
+    return shapes.back() <= limit;
   });
 }
 
@@ -100,9 +132,10 @@ bool is_safe(std::span<const Triangle> faces, Index v, const Vec3& x, VertexInde
 class FlipPass {
  public:
   //! Built after the correspondences are set: it tests every face for being inverted once.
+  //! `shapes` is kept up to date with the flips (it must hold no value for a face the mesh does not have).
   FlipPass(HalfEdgeMesh& mesh, const std::vector<VertexIndex>& correspondence, const std::vector<Vec3>& normals,
-           InversionCheck& inversion, double flatness, std::vector<TopologyChange>& changes)
-      : mesh_(mesh), correspondence_(correspondence), normals_(normals), inversion_(inversion),
+           InversionCheck& inversion, ShapeCache& shapes, double flatness, std::vector<TopologyChange>& changes)
+      : mesh_(mesh), correspondence_(correspondence), normals_(normals), inversion_(inversion), shapes_(shapes),
         flatness_(flatness), changes_(changes), valence_(mesh.valences()), may_be_inverted_(mesh.face_slots(), 0) {
     for (Index f = 0; f < mesh_.face_slots(); ++f) {
       if (!mesh_.face_live(f)) continue;
@@ -140,6 +173,8 @@ class FlipPass {
       // Rule 5: the two faces that take these slots are not inverted.
       may_be_inverted_[mesh_.face(h)] = 0;
       may_be_inverted_[mesh_.face(HalfEdgeMesh::twin(h))] = 0;
+      shapes_.forget(mesh_.face(h));
+      shapes_.forget(mesh_.face(HalfEdgeMesh::twin(h)));
       mesh_.flip(HalfEdgeMesh::edge(h));
       changes_.push_back({TopologyChange::Kind::kFlip, x, y, kInvalid, kInvalid, Vec3{}});
       --valence_[x];
@@ -231,8 +266,13 @@ class FlipPass {
     // normals (only the conjunction of the rules matters).
     const bool regularises =
         regularise_ && flip_lowers_valence_deviation(valence_[x], valence_[y], valence_[o1], valence_[o2]);
-    if (!repair && !regularises && !(std::max(shape(g1), shape(g2)) < std::max(shape(f1), shape(f2)))) {
-      return Verdict::kRefused;
+    if (!repair && !regularises) {
+      // max(a, b) < m implies a < m, so g2's shape is needed only when g1's is below m (std::max keeps
+      // its first argument when the second is not larger, so the test below is the rule's as written).
+      const double before = std::max(shapes_.at(mesh_.face(h), f1.p[0], f1.p[1], f1.p[2]),
+                                     shapes_.at(mesh_.face(HalfEdgeMesh::twin(h)), f2.p[0], f2.p[1], f2.p[2]));
+      const double shape1 = shape(g1);
+      if (!(shape1 < before) || !(std::max(shape1, shape(g2)) < before)) return Verdict::kRefused;
     }
     if (mesh_.find_halfedge(o1, o2) != kInvalid) return Verdict::kRefused;
     const Vec3 m1 = normal(g1), m2 = normal(g2);
@@ -262,6 +302,7 @@ class FlipPass {
   const std::vector<VertexIndex>& correspondence_;
   const std::vector<Vec3>& normals_;
   InversionCheck& inversion_;
+  ShapeCache& shapes_;
   double flatness_;
   std::vector<TopologyChange>& changes_;
   bool regularise_ = true;
@@ -370,6 +411,10 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
   std::vector<Vec3> proposed;
   std::vector<VertexIndex> proposed_correspondence;
   std::vector<Triangle> faces;
+  std::vector<Index> face_slots;
+  std::vector<double> moved_shapes;
+  ShapeCache shapes;
+  shapes.reset(dense.face_slots());
   InversionCheck inversion(input_surface);
   // The guard's first tests need the neighbourhoods of these correspondences, whose searches are
   // independent of each other.
@@ -378,7 +423,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
   });
   // Every flip, collapse and split made on the dense copy, in order, to make on the mesh at the end.
   std::vector<TopologyChange> changes;
-  FlipPass flip_pass(dense, correspondence, normals, inversion, options.flip_flatness, changes);
+  FlipPass flip_pass(dense, correspondence, normals, inversion, shapes, options.flip_flatness, changes);
   const LengthTargets targets = length_targets(input_surface.area(), dense.live_faces());
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     if (options.equalise_lengths) {
@@ -387,6 +432,8 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
       length_pass.run(result);
       if (changes.size() != changes_before) {
         collect_movable();
+        // Its collapses moved vertices and changed faces, its splits reused slots.
+        shapes.reset(dense.face_slots());
         flip_pass.refresh(length_pass.rebuilt_faces());
       }
     }
@@ -419,17 +466,34 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
     const std::vector<Vec3>& accepted = dense.positions();
     for (std::size_t i = 0; i < movable.size(); ++i) {
       const Index v = movable[i];
-      faces_around(dense, v, faces);
+      faces_around(dense, v, faces, face_slots);
       const auto safe = [&](const Vec3& x, VertexIndex k) {
         return is_safe(faces, v, x, k, accepted, correspondence, normals, inversion);
       };
+      // shaped: whether keeps_angles held at shaped_at, whose shapes moved_shapes then holds.
+      bool shaped = false;
+      Vec3 shaped_at;
       const auto keeps_angles = [&](const Vec3& x) {
-        return no_worse_than(faces, v, x, accepted, worst_cosine(faces, v, accepted[v], accepted));
+        shaped = no_worse_than(faces, v, x, accepted, worst_cosine(faces, face_slots, accepted, shapes), moved_shapes);
+        shaped_at = x;
+        return shaped;
       };
       Vec3 position = accepted[v];
       const bool taken = crease[i] ? accept_slide(proposed[i], correspondence[v], position, safe, keeps_angles)
                                    : accept_move(stars, proposed[i], proposed_correspondence[i], position,
                                                  correspondence[v], safe, keeps_angles);
+      if (taken) {
+        // The faces around v have v at `position` now: their shapes are known if it is where
+        // keeps_angles computed them (the same bits, so the same inputs).
+        const bool known = shaped && std::memcmp(&shaped_at, &position, sizeof(Vec3)) == 0;
+        for (std::size_t j = 0; j < face_slots.size(); ++j) {
+          if (known) {
+            shapes.set(face_slots[j], moved_shapes[j]);
+          } else {
+            shapes.forget(face_slots[j]);
+          }
+        }
+      }
       if (!taken) ++result.rejected_moves;
       dense.set_position(v, position);
     }
