@@ -59,14 +59,6 @@ SurfaceStars::SurfaceStars(const TriangleSoup& surface)
   }
 }
 
-std::span<const Triangle> SurfaceStars::triangles(VertexIndex j) const {
-  return {triangles_.data() + triangle_offset_[j], triangles_.data() + triangle_offset_[j + 1]};
-}
-
-std::span<const VertexIndex> SurfaceStars::neighbours(VertexIndex j) const {
-  return {neighbours_.data() + neighbour_offset_[j], neighbours_.data() + neighbour_offset_[j + 1]};
-}
-
 SurfaceStars::Projection SurfaceStars::project(const Vec3& q, VertexIndex j) const {
   return project_avoiding(q, j, std::numeric_limits<VertexIndex>::max());
 }

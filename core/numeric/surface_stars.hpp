@@ -30,9 +30,14 @@ class SurfaceStars {
   const std::vector<Vec3>& positions() const { return positions_; }
 
   //! The triangles incident to vertex j, canonical corners, ascending by sorted corner triple.
-  std::span<const Triangle> triangles(VertexIndex j) const;
+  //! Inline: the guards ask for them around every candidate.
+  std::span<const Triangle> triangles(VertexIndex j) const {
+    return {triangles_.data() + triangle_offset_[j], triangles_.data() + triangle_offset_[j + 1]};
+  }
   //! j's neighbours on the surface, ascending.
-  std::span<const VertexIndex> neighbours(VertexIndex j) const;
+  std::span<const VertexIndex> neighbours(VertexIndex j) const {
+    return {neighbours_.data() + neighbour_offset_[j], neighbours_.data() + neighbour_offset_[j + 1]};
+  }
 
   //! The closest point to q over j's triangles: the smallest squared distance, the earlier triangle on a tie.
   Projection project(const Vec3& q, VertexIndex j) const;

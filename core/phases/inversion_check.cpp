@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <optional>
 
@@ -38,12 +39,6 @@ InversionCheck::InversionCheck(const InputSurface& surface)
   double scale = 0.0;
   for (const Vec3& p : surface.positions()) scale = std::max({scale, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
   margin_ = scale * kMargin;
-}
-
-const InversionCheck::Neighbourhood& InversionCheck::neighbourhood(VertexIndex j) {
-  Neighbourhood& n = near_[j];
-  if (!n.built) build(j, n, ring_);
-  return n;
 }
 
 void InversionCheck::ring_of(VertexIndex j, std::vector<VertexIndex>& ring) const {
@@ -113,8 +108,16 @@ std::optional<bool> InversionCheck::inverted_by_nearest_in(VertexIndex j, const 
   Triangle best_triangle{};
   Triangle best_sorted{};
   bool tied = false;
-  for (const VertexIndex w : ring_) {
+  // The answer depends only on the set of distinct triangles (the nearest by (d2, sorted corners), tied
+  // when two different ones share the best rank), and the stars list each triangle with its canonical
+  // corners: a triangle with a corner u < w in the ring was seen in u's star and is skipped in w's.
+  for (std::size_t i = 0; i < ring_.size(); ++i) {
+    const VertexIndex w = ring_[i];
+    const auto seen = [&](VertexIndex u) {
+      return u < w && std::binary_search(ring_.begin(), ring_.begin() + static_cast<std::ptrdiff_t>(i), u);
+    };
     for (const Triangle& t : surface_.stars().triangles(w)) {
+      if (seen(t[0]) || seen(t[1]) || seen(t[2])) continue;
       // TriangleBvh::nearest's ranking, computed as it computes it.
       const double d2 = squared_norm(g - numeric::closest_point_on_triangle(g, p[t[0]], p[t[1]], p[t[2]]));
       const Triangle s = sorted(t);

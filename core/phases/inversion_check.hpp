@@ -63,7 +63,12 @@ class InversionCheck {
     double cone_cosine = 0.0;
     double cone_sine = 1.0;
   };
-  const Neighbourhood& neighbourhood(VertexIndex j);
+  //! Inline for the built case: the guards ask for up to three per face.
+  const Neighbourhood& neighbourhood(VertexIndex j) {
+    Neighbourhood& n = near_[j];
+    if (!n.built) build(j, n, ring_);
+    return n;
+  }
   //! ring := j and its neighbours, ascending.
   void ring_of(VertexIndex j, std::vector<VertexIndex>& ring) const;
   //! Fills in n, j's neighbourhood, writing nothing else; `ring` is scratch space.
