@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <cstddef>
 #include <cstring>
-#include <limits>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -48,29 +47,6 @@ void faces_around(const HalfEdgeMesh& mesh, Index v, std::vector<Triangle>& face
     h = mesh.rotate(h);
   } while (h != first);
 }
-
-// The shapes (largest_cosine, §0.3, canonical corners) of the faces at the current positions, by face
-// slot, computed when first asked for and kept until a corner moves or the slot gets another face: the
-// acceptance pass asks for the star of every vertex, so each face three times, and the flip pass for both
-// faces of every edge it judges. A kept value is the same function of the same inputs, so the same bits.
-// NaN marks an unknown value (largest_cosine of finite corners is never NaN; if it were, it would only be
-// computed again).
-class ShapeCache {
- public:
-  //! Forgets every value; `slots` is the mesh's face slot count.
-  void reset(Index slots) { value_.assign(slots, std::numeric_limits<double>::quiet_NaN()); }
-  //! The shape of the face in `slot`, canonical corners p0, p1, p2 at the current positions.
-  double at(Index slot, const Vec3& p0, const Vec3& p1, const Vec3& p2) {
-    double& value = value_[slot];
-    if (std::isnan(value)) value = numeric::largest_cosine(p0, p1, p2);
-    return value;
-  }
-  void set(Index slot, double value) { value_[slot] = value; }
-  void forget(Index slot) { value_[slot] = std::numeric_limits<double>::quiet_NaN(); }
-
- private:
-  std::vector<double> value_;
-};
 
 // The worst shape (largest_cosine, §0.3) of `faces` (around v, in `slots`) at the current positions.
 double worst_cosine(std::span<const Triangle> faces, std::span<const Index> slots, const std::vector<Vec3>& current,
@@ -428,12 +404,11 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     if (options.equalise_lengths) {
       const std::size_t changes_before = changes.size();
-      LengthPass length_pass(dense, correspondence, role, input_surface.rigidity(), stars, normals, inversion, targets, changes);
+      LengthPass length_pass(dense, correspondence, role, input_surface.rigidity(), stars, normals, inversion, shapes,
+                             targets, changes);
       length_pass.run(result);
       if (changes.size() != changes_before) {
         collect_movable();
-        // Its collapses moved vertices and changed faces, its splits reused slots.
-        shapes.reset(dense.face_slots());
         flip_pass.refresh(length_pass.rebuilt_faces());
       }
     }

@@ -7,6 +7,7 @@
 #include <tuple>
 #include <utility>
 
+#include "core/canonical_triangle.hpp"
 #include "core/decimation_rules.hpp"
 #include "core/numeric/star_landing.hpp"
 
@@ -54,9 +55,24 @@ Index third_corner(const std::vector<NewFace>& faces, Index p, Index q) {
 LengthPass::LengthPass(HalfEdgeMesh& mesh, std::vector<VertexIndex>& correspondence, std::vector<LengthRole>& role,
                        double rigidity,
                        const numeric::SurfaceStars& stars, const std::vector<Vec3>& normals, InversionCheck& inversion,
-                       const LengthTargets& targets, std::vector<TopologyChange>& changes)
+                       ShapeCache& shapes, const LengthTargets& targets, std::vector<TopologyChange>& changes)
     : mesh_(mesh), correspondence_(correspondence), role_(role), rigidity_(rigidity), stars_(stars), normals_(normals),
-      inversion_(inversion), targets_(targets), changes_(changes) {}
+      inversion_(inversion), shapes_(shapes), targets_(targets), changes_(changes) {}
+
+double LengthPass::shape(Index h) {
+  // face_cosine's value: the canonical corners of the face (tail, tip, opposite) of h.
+  const Triangle c = canonical(Triangle{mesh_.tail(h), mesh_.tip(h), mesh_.opposite(h)});
+  return shapes_.at(mesh_.face(h), mesh_.position(c[0]), mesh_.position(c[1]), mesh_.position(c[2]));
+}
+
+void LengthPass::forget_shapes_around(Index v) {
+  const Index first = mesh_.out(v);
+  Index g = first;
+  do {
+    shapes_.forget(mesh_.face(g));
+    g = mesh_.rotate(g);
+  } while (g != first);
+}
 
 double LengthPass::length(Index x, Index y) const { return norm(mesh_.position(y) - mesh_.position(x)); }
 
@@ -136,7 +152,7 @@ bool LengthPass::try_collapse(Index h) {
     Index g = first;
     do {
       const Triangle t{v, mesh_.tip(g), mesh_.opposite(g)};
-      old_worst = std::max(old_worst, face_cosine(t, current));
+      old_worst = std::max(old_worst, shape(g));
       if (t[1] != x && t[1] != y) ring.push_back(t[1]);
       if (t[1] != x && t[1] != y && t[2] != x && t[2] != y) {
         NewFace face{{y, t[1], t[2]}, {face_normal(t, current)}, 1};
@@ -217,6 +233,10 @@ bool LengthPass::try_collapse(Index h) {
     }
   }
   if (!best) return false;
+  // Every slot whose face the collapse and its spoke flip change or remove is a face of x or y now
+  // (both faces on the spoke have y as a corner); the collapse keeps the slots of the faces it keeps.
+  forget_shapes_around(x);
+  forget_shapes_around(y);
   mesh_.collapse(h);
   mesh_.set_position(y, best->placement.position);
   correspondence_[y] = best->placement.correspondence;
@@ -239,7 +259,7 @@ bool LengthPass::try_split(Index h) {
   // The two split faces are replaced by every variant: their normals and shapes are computed once.
   const Vec3 normal_c = face_normal(xyc, current);
   const Vec3 normal_d = face_normal(yxd, current);
-  const double split_worst = std::max(face_cosine(xyc, current), face_cosine(yxd, current));
+  const double split_worst = std::max(shape(h), shape(HalfEdgeMesh::twin(h)));
 
   struct Best {
     double worst = 0.0;
@@ -264,10 +284,14 @@ bool LengthPass::try_split(Index h) {
     const auto at = [&](Index v) { return v == n ? PlacedVertex{midpoint.point, midpoint.corner} : placed(v); };
     const std::optional<double> worst = judge_new_faces(faces, at, normals_, inversion_);
     if (!worst) continue;
-    if (!keeps_shape(*worst, std::max(split_worst, face_cosine(beyond, current)))) continue;
+    if (!keeps_shape(*worst, std::max(split_worst, shape(outside)))) continue;
     if (!best || *worst < best->worst) best = Best{*worst, e, s};
   }
   if (!best) return false;
+  // The split and its flip give new faces to slots of faces around x or y (the flipped link edge has one
+  // of them as an end) and to new slots; the faces around x and the new vertex are listed below.
+  forget_shapes_around(x);
+  forget_shapes_around(y);
   const Index added = mesh_.split_edge(h, midpoint.point);
   correspondence_.push_back(midpoint.corner);
   role_.push_back(LengthRole::kFree);
@@ -277,6 +301,8 @@ bool LengthPass::try_split(Index h) {
     Index g = first;
     do {
       rebuilt_faces_.push_back(mesh_.face(g));
+      shapes_.grow(mesh_.face_slots());
+      shapes_.forget(mesh_.face(g));
       g = mesh_.rotate(g);
     } while (g != first);
   }

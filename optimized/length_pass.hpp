@@ -3,9 +3,12 @@
 //! split, each by a compound operation that keeps every valence in 5..7. The rules without a mesh are
 //! core/phases/length_rules.hpp's.
 
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
+#include "core/numeric/face_geometry.hpp"
 #include "core/numeric/surface_stars.hpp"
 #include "core/phases/enhance.hpp"
 #include "core/phases/inversion_check.hpp"
@@ -30,13 +33,43 @@ struct TopologyChange {
   Vec3 position;
 };
 
+//! The shapes (largest_cosine, ALGORITHM.md 0.3, canonical corners) of enhancement's faces at the current
+//! positions, by face slot, computed when first asked for and kept until a corner moves or the slot gets
+//! another face: the acceptance pass asks for the star of every vertex, so for each face three times, the
+//! flip pass for both faces of every edge it judges, the length pass for the faces an operation replaces.
+//! A kept value is the same function of the same inputs, so the same bits. Whoever moves a vertex or
+//! changes a face forgets (or sets) the values of the slots concerned. NaN marks an unknown value
+//! (largest_cosine of finite corners is not NaN; if it were, it would only be computed again).
+class ShapeCache {
+ public:
+  //! Forgets every value; `slots` is the mesh's face slot count.
+  void reset(Index slots) { value_.assign(slots, std::numeric_limits<double>::quiet_NaN()); }
+  //! Makes room for `slots` face slots, the new ones unknown.
+  void grow(Index slots) {
+    if (slots > value_.size()) value_.resize(slots, std::numeric_limits<double>::quiet_NaN());
+  }
+  //! The shape of the face in `slot`, whose canonical corners are at p0, p1, p2 now.
+  double at(Index slot, const Vec3& p0, const Vec3& p1, const Vec3& p2) {
+    double& value = value_[slot];
+    if (std::isnan(value)) value = numeric::largest_cosine(p0, p1, p2);
+    return value;
+  }
+  void set(Index slot, double value) { value_[slot] = value; }
+  void forget(Index slot) { value_[slot] = std::numeric_limits<double>::quiet_NaN(); }
+
+ private:
+  std::vector<double> value_;
+};
+
 class LengthPass {
  public:
   //! `correspondence` and `role` have one entry per vertex slot of `mesh` and grow with its splits;
-  //! `rigidity` is the input's feature threshold, which decides the crease edges of the mesh.
+  //! `rigidity` is the input's feature threshold, which decides the crease edges of the mesh; `shapes` is
+  //! read for the faces an operation replaces and kept up to date with the operations.
   LengthPass(HalfEdgeMesh& mesh, std::vector<VertexIndex>& correspondence, std::vector<LengthRole>& role,
              double rigidity, const numeric::SurfaceStars& stars, const std::vector<Vec3>& normals,
-             InversionCheck& inversion, const LengthTargets& targets, std::vector<TopologyChange>& changes);
+             InversionCheck& inversion, ShapeCache& shapes, const LengthTargets& targets,
+             std::vector<TopologyChange>& changes);
 
   //! One pass: the collapses, then the splits; counts them in `result`.
   void run(EnhanceResult& result);
@@ -62,6 +95,10 @@ class LengthPass {
   bool try_collapse(Index h);
   bool try_split(Index h);
   PlacedVertex placed(Index v) const { return {mesh_.position(v), correspondence_[v]}; }
+  //! The shape of the face of h at the current positions.
+  double shape(Index h);
+  //! Forgets the shapes of the faces around v.
+  void forget_shapes_around(Index v);
 
   HalfEdgeMesh& mesh_;
   std::vector<VertexIndex>& correspondence_;
@@ -70,6 +107,7 @@ class LengthPass {
   const numeric::SurfaceStars& stars_;
   const std::vector<Vec3>& normals_;
   InversionCheck& inversion_;
+  ShapeCache& shapes_;
   LengthTargets targets_;
   std::vector<TopologyChange>& changes_;
   std::vector<Index> rebuilt_faces_;
