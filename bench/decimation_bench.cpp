@@ -17,8 +17,6 @@
 #include <string>
 
 #include "bench/inputs.hpp"
-#include "core/phases/input_surface.hpp"
-#include "core/remesh_options.hpp"
 #include "optimized/convert.hpp"
 #include "optimized/decimate.hpp"
 #include "reference/decimate.hpp"
@@ -94,13 +92,8 @@ void report(benchmark::State& state, const Input& input, std::size_t faces_after
 void decimate_optimized(benchmark::State& state, const Input& input) {
   if (missing(state, input)) return;
   const optimized::HalfEdgeMesh base = optimized::HalfEdgeMesh::from_soup(input.converted);
-  // The surface placements are projected onto (the mesh itself, as without DecimateOptions::surface),
-  // analysed once outside the timed loop, as the pipeline analyses its input once per run for both
-  // decimation and enhancement.
-  const InputSurface surface(base.to_soup(), RemeshOptions{}.rigidity);
   optimized::DecimateOptions options;
   options.target_faces = input.target;
-  options.surface = &surface;
   optimized::HalfEdgeMesh mesh;
   for (auto _ : state) {
     state.PauseTiming();
@@ -114,10 +107,8 @@ void decimate_optimized(benchmark::State& state, const Input& input) {
 void decimate_reference(benchmark::State& state, const Input& input) {
   if (missing(state, input)) return;
   const reference::Mesh base = reference::to_openmesh(input.converted);
-  const InputSurface surface(reference::to_soup(base), RemeshOptions{}.rigidity);  // as decimate_optimized
   reference::DecimateOptions options;
   options.target_faces = input.target;
-  options.surface = &surface;
   reference::Mesh mesh;
   std::size_t faces = 0;
   for (auto _ : state) {
