@@ -34,9 +34,12 @@ std::vector<FaceSide> sorted_face_sides(const TriangleSoup& soup) {
                                            from < to};
     }
   }
+  const auto by_high_then_face = [](const FaceSide& a, const FaceSide& b) {
+    return std::tie(a.high, a.face) < std::tie(b.high, b.face);
+  };
   for (std::size_t v = 0; v < vertex_count; ++v) {
-    std::sort(sides.begin() + static_cast<std::ptrdiff_t>(start[v]), sides.begin() + static_cast<std::ptrdiff_t>(start[v + 1]),
-              [](const FaceSide& a, const FaceSide& b) { return std::tie(a.high, a.face) < std::tie(b.high, b.face); });
+    std::sort(sides.begin() + static_cast<std::ptrdiff_t>(start[v]),
+              sides.begin() + static_cast<std::ptrdiff_t>(start[v + 1]), by_high_then_face);
   }
   return sides;
 }

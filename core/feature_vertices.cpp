@@ -26,7 +26,9 @@ std::vector<bool> feature_vertices(const TriangleSoup& input_surface, double rig
   std::vector<bool> feature(vertex_count, false);
   for (std::size_t v = 0; v < vertex_count; ++v) {
     for (std::size_t i = start[v]; i < start[v + 1] && !feature[v]; ++i) {
-      for (std::size_t j = i + 1; j < start[v + 1] && !feature[v]; ++j) feature[v] = dot(normals[i], normals[j]) < rigidity;
+      for (std::size_t j = i + 1; j < start[v + 1] && !feature[v]; ++j) {
+        feature[v] = dot(normals[i], normals[j]) < rigidity;
+      }
     }
   }
   return feature;

@@ -60,7 +60,10 @@ std::vector<std::optional<CreaseEnds>> creases_by_brute_force(const TriangleSoup
     Triangle t = face;
     std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
     const Vec3 n = numeric::unit_normal(soup.positions[t[0]], soup.positions[t[1]], soup.positions[t[2]]);
-    for (std::size_t c = 0; c < 3; ++c) normals[{std::min(t[c], t[(c + 1) % 3]), std::max(t[c], t[(c + 1) % 3])}].push_back(n);
+    for (std::size_t c = 0; c < 3; ++c) {
+      const VertexIndex u = t[c], w = t[(c + 1) % 3];
+      normals[{std::min(u, w), std::max(u, w)}].push_back(n);
+    }
   }
   std::vector<std::vector<VertexIndex>> ends(soup.positions.size());
   for (const auto& [edge, n] : normals) {
@@ -70,7 +73,8 @@ std::vector<std::optional<CreaseEnds>> creases_by_brute_force(const TriangleSoup
   }
   std::vector<std::optional<CreaseEnds>> creases(soup.positions.size());
   for (std::size_t v = 0; v < ends.size(); ++v) {
-    if (ends[v].size() == 2) creases[v] = CreaseEnds{std::min(ends[v][0], ends[v][1]), std::max(ends[v][0], ends[v][1])};
+    if (ends[v].size() != 2) continue;
+    creases[v] = CreaseEnds{std::min(ends[v][0], ends[v][1]), std::max(ends[v][0], ends[v][1])};
   }
   return creases;
 }
