@@ -26,7 +26,7 @@ struct FeaturesArguments {
 void run_features(const FeaturesArguments& args) {
   const LoadedInput input = load_command_input(args.input, args.input_options, true);
   const std::vector<bool> features = feature_vertices(input.soup, args.rigidity);
-  const std::vector<std::optional<CreaseEnds>> creases = crease_vertices(input.soup, args.rigidity);
+  const std::vector<std::optional<CreaseEnds>> creases = crease_vertices(input.soup, args.rigidity, features);
   TriangleSoup coloured = input.soup;
   coloured.colors.resize(coloured.positions.size());
   std::size_t count = 0;

@@ -4,7 +4,6 @@
 #include <array>
 #include <atomic>
 #include <cmath>
-#include <cstring>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -18,6 +17,7 @@
 #include "core/numeric/quadric.hpp"
 #include "core/numeric/quadric_floor.hpp"
 #include "core/numeric/surface_stars.hpp"
+#include "core/same_bits.hpp"
 #include "optimized/cached_valences.hpp"
 #include "optimized/check.hpp"
 #include "optimized/edge_queue.hpp"
@@ -649,7 +649,7 @@ class Decimator {
   }
 
   static bool same_bits(const Placement& l, const Placement& r) {
-    return std::memcmp(&l.position, &r.position, sizeof(Vec3)) == 0 && l.correspondence == r.correspondence &&
+    return mesh567::same_bits(l.position, r.position) && l.correspondence == r.correspondence &&
            l.keeps_b == r.keeps_b;
   }
 

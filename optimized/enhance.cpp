@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstddef>
-#include <cstring>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -24,6 +23,7 @@
 #include "core/phases/length_rules.hpp"
 #include "core/phases/relaxation.hpp"
 #include "core/phases/valence_deviation.hpp"
+#include "core/same_bits.hpp"
 #include "optimized/length_pass.hpp"
 #include "optimized/parallel_for.hpp"
 
@@ -460,7 +460,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
       if (taken) {
         // The faces around v have v at `position` now: their shapes are known if it is where
         // keeps_angles computed them (the same bits, so the same inputs).
-        const bool known = shaped && std::memcmp(&shaped_at, &position, sizeof(Vec3)) == 0;
+        const bool known = shaped && same_bits(shaped_at, position);
         for (std::size_t j = 0; j < face_slots.size(); ++j) {
           if (known) {
             shapes.set(face_slots[j], moved_shapes[j]);

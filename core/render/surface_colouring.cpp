@@ -42,7 +42,7 @@ SurfaceColours valence_colours(const TriangleSoup& soup) {
 
 SurfaceColours feature_colours(const TriangleSoup& soup, double rigidity) {
   const std::vector<bool> features = feature_vertices(soup, rigidity);
-  const std::vector<std::optional<CreaseEnds>> creases = crease_vertices(soup, rigidity);
+  const std::vector<std::optional<CreaseEnds>> creases = crease_vertices(soup, rigidity, features);
   SurfaceColours colours;
   colours.per_vertex.reserve(features.size());
   for (std::size_t v = 0; v < features.size(); ++v) {
