@@ -15,7 +15,12 @@ std::vector<std::optional<CreaseEnds>> crease_vertices(const TriangleSoup& input
 
 std::vector<std::optional<CreaseEnds>> crease_vertices(const TriangleSoup& input_surface, double rigidity,
                                                        const std::vector<bool>& features) {
-  // Each face's unit normal under both of its half-edges' undirected keys: after sorting, the two faces
+  return crease_analysis(input_surface, rigidity, features).creases;
+}
+
+CreaseAnalysis crease_analysis(const TriangleSoup& input_surface, double rigidity, const std::vector<bool>& features) {
+  // Both ends of a crease edge are feature vertices, so only the sides between two of them are paired up
+  // (on a smooth scan, none). Each face's unit normal under both of its half-edges' undirected keys: after sorting, the two faces
   // of an edge are adjacent entries.
   struct Side {
     VertexIndex a;
@@ -44,12 +49,14 @@ std::vector<std::optional<CreaseEnds>> crease_vertices(const TriangleSoup& input
     ends[first.a].push_back(first.b);
     ends[first.b].push_back(first.a);
   }
-  std::vector<std::optional<CreaseEnds>> crease(input_surface.positions.size());
+  CreaseAnalysis analysis{std::vector<std::optional<CreaseEnds>>(ends.size()), std::vector<bool>(ends.size(), false)};
   for (std::size_t v = 0; v < ends.size(); ++v) {
-    if (ends[v].size() != 2) continue;
-    crease[v] = CreaseEnds{std::min(ends[v][0], ends[v][1]), std::max(ends[v][0], ends[v][1])};
+    if (ends[v].size() == 2) {
+      analysis.creases[v] = CreaseEnds{std::min(ends[v][0], ends[v][1]), std::max(ends[v][0], ends[v][1])};
+    }
+    analysis.tips[v] = v < features.size() && features[v] && ends[v].size() < 2;
   }
-  return crease;
+  return analysis;
 }
 
 }  // namespace mesh567

@@ -319,15 +319,22 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
   const std::vector<bool>& input_feature = input_surface.features();
   const std::vector<std::optional<CreaseEnds>>& input_crease = input_surface.creases();
   const Index slots = mesh.vertex_slots();
-  // A feature vertex either stays (fixed) or slides along its crease (§5.2).
+  // A feature vertex stays (fixed), slides along its crease or moves within its reach (a tip, §5.2);
+  // feature marks the first two, which keep their correspondences and are not free in the length pass.
   std::vector<bool> feature(slots, false);
   std::vector<bool> fixed(slots, false);
+  std::vector<bool> input_tip(slots, false);
   EnhanceResult result;
   for (Index v = 0; v < slots; ++v) {
     if (!mesh.vertex_live(v) || v >= input_feature.size() || !input_feature[v]) continue;
     if (mesh.position(v) != input_surface.positions()[v]) {
       throw std::invalid_argument("enhance: feature vertex " + std::to_string(v) +
                                   " is not at its input position (pin features during decimation)");
+    }
+    if (input_surface.tips()[v]) {
+      input_tip[v] = true;
+      ++result.tip_vertices;
+      continue;
     }
     feature[v] = true;
     if (input_crease[v]) {
@@ -442,7 +449,10 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
     for (std::size_t i = 0; i < movable.size(); ++i) {
       const Index v = movable[i];
       faces_around(dense, v, faces, face_slots);
+      // Dense vertices past the first live.size() are splits' and never tips.
+      const bool tip = v < live.size() && input_tip[live[v]];
       const auto safe = [&](const Vec3& x, VertexIndex k) {
+        if (tip && !within_tip_reach(x, input_surface.positions()[live[v]], targets.target)) return false;
         return is_safe(faces, v, x, k, accepted, correspondence, normals, inversion);
       };
       // shaped: whether keeps_angles held at shaped_at, whose shapes moved_shapes then holds.

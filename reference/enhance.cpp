@@ -206,8 +206,10 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
   const std::vector<bool>& input_feature = input_surface.features();
   const std::vector<std::optional<CreaseEnds>>& input_crease = input_surface.creases();
   const std::size_t slots = mesh.n_vertices();
-  // A feature vertex either stays (fixed) or slides along its crease (crease): ALGORITHM.md 5.2.
+  // A feature vertex stays (fixed), slides along its crease (crease) or moves within its reach (tip):
+  // ALGORITHM.md 5.2.
   std::vector<bool> fixed(slots, false);
+  std::vector<bool> tip(slots, false);
   std::vector<std::optional<CreaseEnds>> crease(slots);
   EnhanceResult result;
   for (const VH v : mesh.vertices()) {
@@ -220,6 +222,9 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
     if (input_crease[i]) {
       crease[i] = input_crease[i];
       ++result.sliding_vertices;
+    } else if (input_surface.tips()[i]) {
+      tip[i] = true;
+      ++result.tip_vertices;
     } else {
       fixed[i] = true;
       ++result.fixed_vertices;
@@ -252,6 +257,7 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
       // A split's new vertex is neither fixed nor a crease vertex; length_pass gave it its correspondence.
       const std::size_t grown = mesh.n_vertices();
       fixed.resize(grown, false);
+      tip.resize(grown, false);
       crease.resize(grown);
       start.resize(grown);
       proposed.resize(grown);
@@ -281,6 +287,7 @@ EnhanceResult enhance(Mesh& mesh, const InputSurface& input_surface, const Enhan
       const std::size_t i = static_cast<std::size_t>(v.idx());
       if (fixed[i]) continue;
       const auto safe = [&](const Vec3& x, VertexIndex k) {
+        if (tip[i] && !within_tip_reach(x, input_surface.positions()[i], targets.target)) return false;
         return is_safe(mesh, v, x, k, accepted, correspondence, normals, inversion);
       };
       const auto keeps_angles = [&](const Vec3& x) {

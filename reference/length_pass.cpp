@@ -91,9 +91,12 @@ class LengthPass {
   PlacedVertex current(VertexIndex v) const { return {position(v), correspondence_[v]}; }
   long valence(VertexIndex v) const { return static_cast<long>(mesh_.valence(handle(v))); }
   double length(VertexIndex x, VertexIndex y) const { return norm(position(y) - position(x)); }
-  bool feature(VertexIndex v) const { return v < input_surface_.features().size() && input_surface_.features()[v]; }
-  //! 5.5.0 "Roles": free unless a feature vertex (5.2; a vertex a split added is never one), then a crease
-  //! vertex or fixed as input vertex v is.
+  //! A crease or fixed vertex: 5.5.0's "feature" endpoint (a tip is free in this pass).
+  bool feature(VertexIndex v) const {
+    return v < input_surface_.features().size() && input_surface_.features()[v] && !input_surface_.tips()[v];
+  }
+  //! 5.5.0 "Roles": free unless a crease or fixed vertex (5.2; a vertex a split added is never one), as
+  //! input vertex v is.
   LengthRole role(VertexIndex v) const {
     if (!feature(v)) return LengthRole::kFree;
     return input_surface_.creases()[v] ? LengthRole::kCrease : LengthRole::kFixed;

@@ -10,6 +10,13 @@
 
 namespace mesh567 {
 
+//! A tip's reach (§5.5.2): whether a candidate position x of the tip whose input position is
+//! `input_position` is within a quarter of the length pass's target edge `target_length` (§5.5.0) of it.
+inline bool within_tip_reach(const Vec3& x, const Vec3& input_position, double target_length) {
+  const double reach = 0.25 * target_length;
+  return squared_norm(x - input_position) <= reach * reach;
+}
+
 //! Moves a vertex at `position` with `correspondence` to `proposal` when `is_safe(point, corner)` and
 //! `keeps_angles(point)` hold for it; otherwise to the landing of `position` on the star of
 //! `correspondence` when that is safe (no angle test: for a vertex on the surface this is no move).

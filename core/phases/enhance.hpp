@@ -34,12 +34,16 @@ struct EnhanceOptions {
 
 struct EnhanceResult {
   std::size_t iterations = 0;
-  //! Pipeline vertices live when enhancement starts and held fixed because they are input feature
-  //! vertices other than crease vertices (ALGORITHM.md 5.2).
+  //! Pipeline vertices live when enhancement starts and held fixed because they are input corners: feature
+  //! vertices with three or more crease edges (ALGORITHM.md 5.2).
   std::size_t fixed_vertices = 0;
   //! Pipeline vertices live when enhancement starts that are input crease vertices, free to slide along
   //! their two crease edges (the length pass may delete some, 5.5.0).
   std::size_t sliding_vertices = 0;
+  //! Pipeline vertices live when enhancement starts that are input tips (feature vertices with fewer than
+  //! two crease edges), moved as free vertices within a quarter of the target edge length of where they
+  //! are (5.5.2; the length pass may delete some).
+  std::size_t tip_vertices = 0;
   //! (vertex, iteration) pairs in which the guard refused both the relaxed-and-projected position and the
   //! projection of the vertex's current position, or a crease vertex's slide, so the vertex stayed where
   //! it was.

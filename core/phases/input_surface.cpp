@@ -30,7 +30,7 @@ InputSurface::InputSurface(const TriangleSoup& soup, double rigidity)
 
 InputSurface::InputSurface(const TriangleSoup& soup, const ValidationReport& validation, double rigidity)
     : stars_(validated(soup, validation, rigidity)), features_(feature_vertices(soup, rigidity)),
-      creases_(crease_vertices(soup, rigidity, features_)), rigidity_(rigidity), triangles_(soup) {
+      creases_(crease_analysis(soup, rigidity, features_)), rigidity_(rigidity), triangles_(soup) {
   corners_.reserve(soup.triangles.size());
   for (const Triangle& face : soup.triangles) {
     const Triangle t = canonical(face);

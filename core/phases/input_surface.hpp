@@ -31,7 +31,9 @@ class InputSurface {
   const std::vector<bool>& features() const { return features_; }
   //! crease_vertices(soup, rigidity) (core/crease_vertices.hpp): one entry per input vertex, the ends of
   //! its slide domain when it is a crease vertex.
-  const std::vector<std::optional<CreaseEnds>>& creases() const { return creases_; }
+  const std::vector<std::optional<CreaseEnds>>& creases() const { return creases_.creases; }
+  //! crease_analysis(soup, rigidity, features()).tips: the feature vertices on no crease line through them.
+  const std::vector<bool>& tips() const { return creases_.tips; }
   double rigidity() const { return rigidity_; }
   //! The sum, in the soup's face order, of half the norm of each triangle's area vector (canonical
   //! corners): the target of enhancement's length pass (ALGORITHM.md 5.5.0) is set from it.
@@ -48,7 +50,7 @@ class InputSurface {
  private:
   numeric::SurfaceStars stars_;
   std::vector<bool> features_;
-  std::vector<std::optional<CreaseEnds>> creases_;
+  CreaseAnalysis creases_;
   double rigidity_;
   double area_ = 0.0;
   metrics::TriangleBvh triangles_;
