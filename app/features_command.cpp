@@ -11,9 +11,11 @@ namespace mesh567::app {
 namespace {
 
 // The paper's interactive threshold preview as a file: the feature vertices enhancement holds fixed in
-// red, those that slide along their crease (ALGORITHM.md §5.2) in orange, the rest in light grey.
+// red, those that slide along their crease (ALGORITHM.md §5.2) in orange, the tips it moves within their
+// reach in yellow, the rest in light grey.
 constexpr Rgb kFixedColour{220, 40, 30};
 constexpr Rgb kSlidingColour{245, 150, 30};
+constexpr Rgb kTipColour{240, 210, 40};
 constexpr Rgb kPlainColour{200, 200, 200};
 
 struct FeaturesArguments {
@@ -26,21 +28,25 @@ struct FeaturesArguments {
 void run_features(const FeaturesArguments& args) {
   const LoadedInput input = load_command_input(args.input, args.input_options, true);
   const std::vector<bool> features = feature_vertices(input.soup, args.rigidity);
-  const std::vector<std::optional<CreaseEnds>> creases = crease_vertices(input.soup, args.rigidity, features);
+  const CreaseAnalysis creases = crease_analysis(input.soup, args.rigidity, features);
   TriangleSoup coloured = input.soup;
   coloured.colors.resize(coloured.positions.size());
   std::size_t count = 0;
   std::size_t sliding = 0;
+  std::size_t tips = 0;
   for (std::size_t v = 0; v < features.size(); ++v) {
-    const bool slides = features[v] && creases[v].has_value();
-    coloured.colors[v] = slides ? kSlidingColour : features[v] ? kFixedColour : kPlainColour;
+    const bool slides = features[v] && creases.creases[v].has_value();
+    const bool tip = creases.tips[v];
+    coloured.colors[v] = slides ? kSlidingColour : tip ? kTipColour : features[v] ? kFixedColour : kPlainColour;
     count += features[v] ? 1u : 0u;
     sliding += slides ? 1u : 0u;
+    tips += tip ? 1u : 0u;
   }
   write_mesh(args.output, coloured);
   std::cout << count << " of " << features.size() << " vertices are features at rigidity " << args.rigidity << '\n'
-            << sliding << " of them slide along a crease (orange), " << count - sliding
-            << " are held fixed (red)\n";
+            << sliding << " of them slide along a crease (orange), " << count - sliding - tips
+            << " are held fixed (red)\n"
+            << tips << " are tips, moved within a quarter edge of their input position (yellow)\n";
 }
 
 }  // namespace
@@ -48,7 +54,7 @@ void run_features(const FeaturesArguments& args) {
 void add_features_command(CLI::App& app) {
   auto args = std::make_shared<FeaturesArguments>();
   CLI::App* command = app.add_subcommand(
-      "features", "Write the input with its feature vertices coloured: red where enhancement holds them fixed, orange where they slide along a crease");
+      "features", "Write the input with its feature vertices coloured: red where enhancement holds them fixed, orange where they slide along a crease, yellow for tips it moves within a quarter edge of where they are");
   command->add_option("IN", args->input, "Input mesh (.obj .off .ply .stl)")->required();
   command->add_option("-o,--output", args->output, "Coloured output (.ply, .off or .obj)")->required();
   command->add_option("--rigidity", args->rigidity, "Feature threshold r on face-normal dot products")

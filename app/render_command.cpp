@@ -56,7 +56,7 @@ void add_render_command(CLI::App& app) {
   command
       ->add_option("--color", args->colours,
                    "valence (default): vertices of valence <=4 magenta, 5 blue, 6 light grey, 7 orange, >=8 red, "
-                   "with a legend; features: the feature vertices (at --rigidity) that enhancement holds fixed red, those that slide along a crease orange; "
+                   "with a legend; features: the feature vertices (at --rigidity) that enhancement holds fixed red, those that slide along a crease orange, the tips it moves within a quarter edge yellow; "
                    "quality: faces by smallest angle, red 0 deg, yellow 30, green 60; none: plain grey")
       ->transform(named_choice(schemes))
       ->type_name(choice_names(schemes));

@@ -16,6 +16,7 @@ namespace {
 constexpr Rgb kPlain{205, 205, 205};
 constexpr Rgb kFixedFeature{220, 40, 30};
 constexpr Rgb kSlidingFeature{245, 150, 30};
+constexpr Rgb kTipFeature{240, 210, 40};
 
 Rgb mix(Rgb a, Rgb b, double t) {
   const auto channel = [t](std::uint8_t p, std::uint8_t q) {
@@ -42,11 +43,14 @@ SurfaceColours valence_colours(const TriangleSoup& soup) {
 
 SurfaceColours feature_colours(const TriangleSoup& soup, double rigidity) {
   const std::vector<bool> features = feature_vertices(soup, rigidity);
-  const std::vector<std::optional<CreaseEnds>> creases = crease_vertices(soup, rigidity, features);
+  const CreaseAnalysis creases = crease_analysis(soup, rigidity, features);
   SurfaceColours colours;
   colours.per_vertex.reserve(features.size());
   for (std::size_t v = 0; v < features.size(); ++v) {
-    colours.per_vertex.push_back(!features[v] ? kPlain : creases[v] ? kSlidingFeature : kFixedFeature);
+    colours.per_vertex.push_back(!features[v]           ? kPlain
+                                 : creases.creases[v]   ? kSlidingFeature
+                                 : creases.tips[v]      ? kTipFeature
+                                                        : kFixedFeature);
   }
   return colours;
 }

@@ -34,7 +34,8 @@ constexpr std::size_t valence_class(int valence) {
 SurfaceColours valence_colours(const TriangleSoup& soup);
 
 //! Feature vertices (core/feature_vertices.hpp at this rigidity) that enhancement holds fixed in red,
-//! those that slide along their crease (core/crease_vertices.hpp) in orange, the others light grey.
+//! those that slide along their crease (core/crease_vertices.hpp) in orange, the tips it moves within their
+//! reach in yellow, the others light grey.
 SurfaceColours feature_colours(const TriangleSoup& soup, double rigidity);
 
 //! Each face by its smallest angle: red at 0°, yellow at 30°, green at 60° (equilateral), linearly between.

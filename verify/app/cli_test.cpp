@@ -2,6 +2,7 @@
 // messages, and that a failed run leaves no output file.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <array>
 #include <filesystem>
@@ -231,13 +232,48 @@ TEST_F(CliTest, FeaturesColoursFixedAndSlidingVerticesApartAndCountsEach) {
   const std::size_t sliding = 4 * (2 + 1 + 1);
   EXPECT_EQ(r.out, std::to_string(8 + sliding) + " of " + std::to_string(mesh567::read_mesh(box).soup.positions.size()) +
                        " vertices are features at rigidity 0.15\n" + std::to_string(sliding) +
-                       " of them slide along a crease (orange), 8 are held fixed (red)\n");
+                       " of them slide along a crease (orange), 8 are held fixed (red)\n"
+                       "0 are tips, moved within a quarter edge of their input position (yellow)\n");
   const mesh567::TriangleSoup coloured = mesh567::read_mesh(output).soup;
   std::map<std::array<int, 3>, std::size_t> by_colour;
   for (const mesh567::Rgb& c : coloured.colors) ++by_colour[{c.r, c.g, c.b}];
   EXPECT_EQ((by_colour[{220, 40, 30}]), 8u);
   EXPECT_EQ((by_colour[{245, 150, 30}]), sliding);
   EXPECT_EQ((by_colour[{200, 200, 200}]), coloured.positions.size() - 8 - sliding);
+}
+
+TEST_F(CliTest, FeaturesColoursTipsApart) {
+  // A pyramid over a regular 16-gon, its base a fan around a centre: neighbouring sides are 22° apart, so
+  // the apex has no crease edge, but opposite sides face apart, so it is a feature: a tip. Every rim vertex
+  // has two crease edges along the base's rim (it slides); the base's centre is plain.
+  constexpr int kSides = 16;
+  mesh567::TriangleSoup pyramid;
+  for (int i = 0; i < kSides; ++i) {
+    const double a = 2.0 * 3.14159265358979323846 * i / kSides;
+    pyramid.positions.push_back({std::cos(a), 0.0, std::sin(a)});
+  }
+  const mesh567::VertexIndex apex = kSides;
+  const mesh567::VertexIndex centre = kSides + 1;
+  pyramid.positions.push_back({0.0, 3.0, 0.0});
+  pyramid.positions.push_back({0.0, 0.0, 0.0});
+  for (mesh567::VertexIndex i = 0; i < kSides; ++i) {
+    const mesh567::VertexIndex next = (i + 1) % kSides;
+    pyramid.triangles.push_back({i, apex, next});
+    pyramid.triangles.push_back({i, next, centre});
+  }
+  const fs::path input = dir_ / "pyramid.ply";
+  mesh567::write_mesh(input, pyramid);
+  const fs::path output = dir_ / "features.ply";
+  const CommandResult r = run("features " + input.string() + " -o " + output.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "17 of 18 vertices are features at rigidity 0.15\n16 of them slide along a crease (orange), 0 are "
+                   "held fixed (red)\n1 are tips, moved within a quarter edge of their input position (yellow)\n");
+  const mesh567::TriangleSoup coloured = mesh567::read_mesh(output).soup;
+  ASSERT_EQ(coloured.colors.size(), pyramid.positions.size());
+  const mesh567::Rgb tip = coloured.colors[apex];
+  EXPECT_EQ((std::array<int, 3>{tip.r, tip.g, tip.b}), (std::array<int, 3>{240, 210, 40}));
+  const mesh567::Rgb plain = coloured.colors[centre];
+  EXPECT_EQ((std::array<int, 3>{plain.r, plain.g, plain.b}), (std::array<int, 3>{200, 200, 200}));
 }
 
 TEST_F(CliTest, BothImplementationsWriteTheSameBytes) {
