@@ -26,6 +26,7 @@
 #include "core/same_bits.hpp"
 #include "optimized/length_pass.hpp"
 #include "optimized/parallel_for.hpp"
+#include "optimized/parallel_levels.hpp"
 
 namespace mesh567::optimized {
 namespace {
@@ -33,6 +34,42 @@ namespace {
 // The fewest vertices worth a thread of their own: a proposal costs about half a microsecond and a first
 // correspondence a few, starting a thread a few tens.
 constexpr std::size_t kMinVerticesPerThread = 256;
+// The fewest vertices of one acceptance level worth a worker of their own: a decision costs under a
+// microsecond, a level's hand-over (a barrier) a few.
+constexpr std::size_t kMinVerticesPerLevelRange = 32;
+
+// The acceptance pass decides the movable vertices in ascending index (§5.5.2), and a decision reads only
+// the vertex's star: the positions and correspondences of the vertex and its neighbours (the shapes it
+// caches are those of its own faces). So a decision depends on those of its movable lower-index neighbours
+// alone. With level(v) = 0 when v has none, else 1 + their largest level, the vertices of one level are
+// pairwise non-adjacent (of two neighbours the higher has the higher level) and share no face, and every
+// vertex a decision depends on is in a lower level, while its higher-index neighbours are in higher ones:
+// deciding the levels in order, the vertices of a level in any order or at once, decides every vertex
+// from exactly what the sequential pass decides it from. order := the positions in `movable` (ascending
+// vertex indices) by level, ascending within a level; level l is order[level_begin[l] .. level_begin[l + 1]).
+void acceptance_levels(const HalfEdgeMesh& mesh, std::span<const Index> movable, std::vector<std::size_t>& order,
+                       std::vector<std::size_t>& level_begin) {
+  std::vector<int> level(mesh.vertex_slots(), -1);
+  std::vector<std::size_t> count;
+  for (const Index v : movable) {
+    int l = 0;
+    const Index first = mesh.out(v);
+    Index h = first;
+    do {
+      const Index w = mesh.tip(h);
+      if (w < v && level[w] >= l) l = level[w] + 1;
+      h = mesh.rotate(h);
+    } while (h != first);
+    level[v] = l;
+    if (count.size() <= static_cast<std::size_t>(l)) count.resize(static_cast<std::size_t>(l) + 1, 0);
+    ++count[static_cast<std::size_t>(l)];
+  }
+  level_begin.assign(count.size() + 1, 0);
+  for (std::size_t l = 0; l < count.size(); ++l) level_begin[l + 1] = level_begin[l] + count[l];
+  order.resize(movable.size());
+  std::vector<std::size_t> next(level_begin.begin(), level_begin.end() - 1);
+  for (std::size_t i = 0; i < movable.size(); ++i) order[next[static_cast<std::size_t>(level[movable[i]])]++] = i;
+}
 
 // faces := the canonical corners (§0.3) of the faces around v, slots := their face slots, so that the
 // guard's tests walk the star once per vertex instead of once per test.
@@ -47,6 +84,14 @@ void faces_around(const HalfEdgeMesh& mesh, Index v, std::vector<Triangle>& face
     h = mesh.rotate(h);
   } while (h != first);
 }
+
+// One acceptance worker's scratch space for a vertex's faces and shapes, and its tally of rejected moves.
+struct AcceptanceScratch {
+  std::vector<Triangle> faces;
+  std::vector<Index> face_slots;
+  std::vector<double> moved_shapes;
+  std::size_t rejected_moves = 0;
+};
 
 // The worst shape (largest_cosine, §0.3) of `faces` (around v, in `slots`) at the current positions.
 double worst_cosine(std::span<const Triangle> faces, std::span<const Index> slots, const std::vector<Vec3>& current,
@@ -393,9 +438,12 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
   // updates the mesh's positions in place: no proposal reads them after that.
   std::vector<Vec3> proposed;
   std::vector<VertexIndex> proposed_correspondence;
-  std::vector<Triangle> faces;
-  std::vector<Index> face_slots;
-  std::vector<double> moved_shapes;
+  // The acceptance pass runs level after level (acceptance_levels), each level's vertices spread over the
+  // workers, each with its own scratch space and tally; on one thread, in ascending order.
+  const unsigned workers = thread_count(options.threads);
+  std::vector<AcceptanceScratch> scratch_by_worker(workers);
+  std::vector<std::size_t> order;
+  std::vector<std::size_t> level_begin;
   ShapeCache shapes;
   shapes.reset(dense.face_slots());
   InversionCheck inversion(input_surface);
@@ -446,8 +494,10 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
     });
 
     const std::vector<Vec3>& accepted = dense.positions();
-    for (std::size_t i = 0; i < movable.size(); ++i) {
+    const auto decide = [&](std::size_t i, AcceptanceScratch& scratch) {
       const Index v = movable[i];
+      std::vector<Triangle>& faces = scratch.faces;
+      std::vector<Index>& face_slots = scratch.face_slots;
       faces_around(dense, v, faces, face_slots);
       // Dense vertices past the first live.size() are splits' and never tips.
       const bool tip = v < live.size() && input_tip[live[v]];
@@ -455,11 +505,12 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
         if (tip && !within_tip_reach(x, input_surface.positions()[live[v]], targets.target)) return false;
         return is_safe(faces, v, x, k, accepted, correspondence, normals, inversion);
       };
-      // shaped: whether keeps_angles held at shaped_at, whose shapes moved_shapes then holds.
+      // shaped: whether keeps_angles held at shaped_at, whose shapes scratch.moved_shapes then holds.
       bool shaped = false;
       Vec3 shaped_at;
       const auto keeps_angles = [&](const Vec3& x) {
-        shaped = no_worse_than(faces, v, x, accepted, worst_cosine(faces, face_slots, accepted, shapes), moved_shapes);
+        shaped = no_worse_than(faces, v, x, accepted, worst_cosine(faces, face_slots, accepted, shapes),
+                               scratch.moved_shapes);
         shaped_at = x;
         return shaped;
       };
@@ -473,14 +524,27 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
         const bool known = shaped && same_bits(shaped_at, position);
         for (std::size_t j = 0; j < face_slots.size(); ++j) {
           if (known) {
-            shapes.set(face_slots[j], moved_shapes[j]);
+            shapes.set(face_slots[j], scratch.moved_shapes[j]);
           } else {
             shapes.forget(face_slots[j]);
           }
         }
       }
-      if (!taken) ++result.rejected_moves;
+      if (!taken) ++scratch.rejected_moves;
       dense.set_position(v, position);
+    };
+    if (workers == 1) {
+      for (std::size_t i = 0; i < movable.size(); ++i) decide(i, scratch_by_worker[0]);
+    } else {
+      acceptance_levels(dense, movable, order, level_begin);
+      parallel_levels(level_begin, options.threads, kMinVerticesPerLevelRange,
+                      [&](std::size_t begin, std::size_t end, unsigned worker) {
+                        for (std::size_t k = begin; k < end; ++k) decide(order[k], scratch_by_worker[worker]);
+                      });
+    }
+    for (AcceptanceScratch& own : scratch_by_worker) {
+      result.rejected_moves += own.rejected_moves;
+      own.rejected_moves = 0;
     }
     ++result.iterations;
     if (options.on_progress) {

@@ -23,10 +23,11 @@ struct EnhanceOptions {
   //! Each iteration starts with a length pass (ALGORITHM.md 5.5.0) that collapses short edges and splits
   //! long ones, keeping every valence in 5..7, the face count within 0.99..1.04 of enhancement's start.
   bool equalise_lengths = true;
-  //! Threads for the optimized implementation's first correspondences (§5.4) and each iteration's
-  //! proposals (§5.5), split into contiguous vertex ranges; 0 means std::thread::hardware_concurrency().
-  //! The acceptance pass stays sequential, so the result does not depend on it; the reference runs on
-  //! one thread. (Which vertices are features is the input surface's rigidity: InputSurface.)
+  //! Threads for the optimized implementation's first correspondences (§5.4), each iteration's proposals
+  //! (§5.5), split into contiguous vertex ranges, and its acceptance pass, run level by level (ALGORITHM.md
+  //! 0.4), which decides as the sequential pass does; 0 means std::thread::hardware_concurrency(). The
+  //! result does not depend on it; the reference runs on one thread. (Which vertices are features is the
+  //! input surface's rigidity: InputSurface.)
   unsigned threads = 0;
   //! Told the iterations finished after each iteration.
   ProgressCallback on_progress;

@@ -50,7 +50,21 @@ void InversionCheck::build(VertexIndex j, Neighbourhood& n, std::vector<VertexIn
   ring_of(j, ring);
   n.clearance = std::sqrt(surface_.triangles().squared_distance_avoiding(surface_.positions()[j], ring));
   set_cone(n, ring);
-  n.built = true;
+}
+
+void InversionCheck::build_once(VertexIndex j, Neighbourhood& n) const {
+  std::uint8_t seen = kUnbuilt;
+  if (n.state.compare_exchange_strong(seen, kBuilding, std::memory_order_acquire)) {
+    thread_local std::vector<VertexIndex> ring;
+    build(j, n, ring);
+    n.state.store(kBuilt, std::memory_order_release);
+    n.state.notify_all();
+    return;
+  }
+  while (seen != kBuilt) {
+    n.state.wait(seen, std::memory_order_acquire);
+    seen = n.state.load(std::memory_order_acquire);
+  }
 }
 
 // The stars of the ring list a triangle with two or three corners in it more than once: a triangle seen
@@ -102,7 +116,8 @@ bool InversionCheck::within_cone(const Neighbourhood& n, const Vec3& area) {
 }
 
 std::optional<bool> InversionCheck::inverted_by_nearest_in(VertexIndex j, const Vec3& g, const Vec3& area) {
-  ring_of(j, ring_);
+  thread_local std::vector<VertexIndex> ring;
+  ring_of(j, ring);
   const std::vector<Vec3>& p = surface_.positions();
   double best = std::numeric_limits<double>::infinity();
   Triangle best_triangle{};
@@ -111,10 +126,10 @@ std::optional<bool> InversionCheck::inverted_by_nearest_in(VertexIndex j, const 
   // The answer depends only on the set of distinct triangles (the nearest by (d2, sorted corners), tied
   // when two different ones share the best rank), and the stars list each triangle with its canonical
   // corners: a triangle with a corner u < w in the ring was seen in u's star and is skipped in w's.
-  for (std::size_t i = 0; i < ring_.size(); ++i) {
-    const VertexIndex w = ring_[i];
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const VertexIndex w = ring[i];
     const auto seen = [&](VertexIndex u) {
-      return u < w && std::binary_search(ring_.begin(), ring_.begin() + static_cast<std::ptrdiff_t>(i), u);
+      return u < w && std::binary_search(ring.begin(), ring.begin() + static_cast<std::ptrdiff_t>(i), u);
     };
     for (const Triangle& t : surface_.stars().triangles(w)) {
       if (seen(t[0]) || seen(t[1]) || seen(t[2])) continue;

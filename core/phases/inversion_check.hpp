@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -24,8 +25,9 @@ namespace mesh567 {
 //! neighbourhood's area vectors shows that the face's area vector has a positive dot product with every
 //! one of them, the face is not inverted whichever of them is nearest; otherwise the nearest of them, found
 //! as the whole input's nearest is, decides. Without a certificate the whole input is searched.
-//! Neighbourhoods are built on first use (one search each) unless prepare() has built them, so an object
-//! serves one thread.
+//! Neighbourhoods are built on first use (one search each) unless prepare() has built them; inverted() may
+//! be called from several threads at once (a neighbourhood is built by the first that needs it, and the
+//! others wait for it), and every answer is the same whoever built what.
 class InversionCheck {
  public:
   //! `surface` must outlive this object.
@@ -41,10 +43,7 @@ class InversionCheck {
     std::sort(pending_.begin(), pending_.end());
     pending_.erase(std::unique(pending_.begin(), pending_.end()), pending_.end());
     for_each_range(pending_.size(), [this](std::size_t begin, std::size_t end) {
-      std::vector<VertexIndex> ring;
-      for (std::size_t i = begin; i < end; ++i) {
-        if (!near_[pending_[i]].built) build(pending_[i], near_[pending_[i]], ring);
-      }
+      for (std::size_t i = begin; i < end; ++i) neighbourhood(pending_[i]);
     });
   }
 
@@ -54,8 +53,13 @@ class InversionCheck {
   bool inverted(const Vec3& p0, const Vec3& p1, const Vec3& p2, const std::array<VertexIndex, 3>& hints);
 
  private:
+  // A neighbourhood's state: its fields are written by the one thread that moves it from kUnbuilt to
+  // kBuilding, and read only once it is kBuilt.
+  static constexpr std::uint8_t kUnbuilt = 0;
+  static constexpr std::uint8_t kBuilding = 1;
+  static constexpr std::uint8_t kBuilt = 2;
   struct Neighbourhood {
-    bool built = false;
+    std::atomic<std::uint8_t> state{kUnbuilt};
     double clearance = 0.0;
     // A cone that holds every nonzero area vector of the neighbourhood: a unit axis and bounds on the cosine
     // (from below) and the sine (from above) of their largest angle to it; no cone when cone_cosine <= 0.
@@ -66,12 +70,14 @@ class InversionCheck {
   //! Inline for the built case: the guards ask for up to three per face.
   const Neighbourhood& neighbourhood(VertexIndex j) {
     Neighbourhood& n = near_[j];
-    if (!n.built) build(j, n, ring_);
+    if (n.state.load(std::memory_order_acquire) != kBuilt) build_once(j, n);
     return n;
   }
+  //! Builds n, j's neighbourhood, unless another thread is building it, then waits until it is built.
+  void build_once(VertexIndex j, Neighbourhood& n) const;
   //! ring := j and its neighbours, ascending.
   void ring_of(VertexIndex j, std::vector<VertexIndex>& ring) const;
-  //! Fills in n, j's neighbourhood, writing nothing else; `ring` is scratch space.
+  //! Fills in n's fields, j's neighbourhood, writing nothing else; `ring` is scratch space.
   void build(VertexIndex j, Neighbourhood& n, std::vector<VertexIndex>& ring) const;
   void set_cone(Neighbourhood& n, std::span<const VertexIndex> ring) const;
   //! Calls visit(area vector) for the triangles of the stars of `ring` until it returns false.
@@ -89,7 +95,6 @@ class InversionCheck {
   const InputSurface& surface_;
   double margin_ = 0.0;
   std::vector<Neighbourhood> near_;
-  std::vector<VertexIndex> ring_;
   std::vector<VertexIndex> pending_;
 };
 
