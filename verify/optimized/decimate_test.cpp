@@ -10,8 +10,11 @@
 // vertices are all crease vertices, and CGAL's CAD meshes anchor, joint and u), the length pass's
 // collapses and splits (on by default and in half the generated options) the same on both sides, also
 // where it collapses crease vertices and free vertices into features (boxes crowded with crease vertices,
-// closed meshes at rigidity 0.9), with fixed vertices kept bitwise; and the hand-built fold that only a
-// repair flip takes out and cap that only a cap flip takes out (5.5.1) are taken out the same way.
+// closed meshes at rigidity 0.9), with fixed vertices (corners) kept bitwise and tips (features with fewer
+// than two crease edges) moving the same on both sides, within their reach where nothing collapsed (cones
+// and generated meshes, and a hand-built cone whose apex's reach refuses a move); and the hand-built fold
+// that only a repair flip takes out and cap that only a cap flip takes out (5.5.1) are taken out the same
+// way.
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
@@ -30,11 +33,14 @@
 #include "reference/enhance.hpp"
 #include "verify/optimized/differential.hpp"
 #include "verify/optimized/real_meshes.hpp"
+#include "verify/support/brute_force_creases.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
+#include "verify/support/cones.hpp"
 #include "verify/support/folded_quad.hpp"
 #include "verify/support/mesh_invariants.hpp"
 #include "verify/support/sharp_box.hpp"
 #include "verify/support/standing_cap.hpp"
+#include "verify/support/tip_reach.hpp"
 
 namespace mesh567::optimized {
 namespace {
@@ -164,6 +170,8 @@ struct Enhanced {
   EnhanceResult report;
   std::size_t slid = 0;              // crease vertices away from their input positions afterwards
   std::size_t creases_removed = 0;   // crease vertices live after decimation and gone after enhancement
+  std::size_t tips_moved = 0;        // tips away from their input positions afterwards
+  std::size_t tips_removed = 0;      // tips live after decimation and gone after enhancement
 };
 
 // Decimates s.mesh on both sides (the pipeline's vertex numbering, tombstones kept), enhances both over
@@ -190,27 +198,45 @@ std::string compare_enhancement(const Setup& s, const EnhanceOptions& options, E
   const InputSurface surface(s.input, rigidity);
   std::vector<bool> live_before(opt.vertex_slots());
   for (Index v = 0; v < opt.vertex_slots(); ++v) live_before[v] = opt.vertex_live(v);
+  const std::size_t faces_before = opt.live_faces();
   const EnhanceResult rr = reference::enhance(ref, surface, options);
   const EnhanceResult orr = enhance(opt, surface, options);
   if (auto d = verify::first_difference(opt.to_soup(), reference::to_soup(ref)); !d.empty()) return d;
   if (orr != rr) return "enhancement report differs";
-  out->report = orr;
-  out->slid = 0;
-  out->creases_removed = 0;
-  for (Index v = 0; v < live_before.size() && v < s.input.positions.size(); ++v) {
-    if (!live_before[v] || !surface.features()[v]) continue;
-    // ALGORITHM.md 5.6 on the optimized side: a fixed vertex stays, bitwise where it was; a crease vertex
-    // stays or is collapsed (which the reference tests hold to its slide domain and to the collapses).
-    if (!surface.creases()[v]) {
-      if (!opt.vertex_live(v)) return "fixed vertex " + std::to_string(v) + " deleted";
-      if (opt.position(v) != s.input.positions[v]) return "fixed vertex " + std::to_string(v) + " moved";
-    } else if (!opt.vertex_live(v)) {
-      ++out->creases_removed;
-    } else if (opt.position(v) != s.input.positions[v]) {
-      ++out->slid;
+  *out = Enhanced{orr};
+  // ALGORITHM.md 5.2 and 5.6 on the optimized side, with the roles found by brute force: a fixed vertex
+  // (corner) stays, bitwise where it was; a crease vertex or a tip stays or is collapsed (the reference
+  // tests hold a crease vertex to its slide domain and every vertex to the input surface); when nothing
+  // collapsed, no length-pass placement can have moved a tip, and it is within its reach.
+  const verify::BruteForceCreases classes = verify::brute_force_creases(s.input, rigidity);
+  std::size_t corners = 0, creases = 0, tips = 0;
+  for (Index v = 0; v < live_before.size(); ++v) {
+    if (!live_before[v]) continue;
+    const bool live = opt.vertex_live(v);
+    const bool moved = live && opt.position(v) != s.input.positions[v];
+    if (classes.corner(v)) {
+      ++corners;
+      if (!live) return "fixed vertex " + std::to_string(v) + " deleted";
+      if (moved) return "fixed vertex " + std::to_string(v) + " moved";
+    } else if (classes.crease(v)) {
+      ++creases;
+      out->creases_removed += live ? 0U : 1U;
+      out->slid += moved ? 1U : 0U;
+    } else if (classes.tip(v)) {
+      ++tips;
+      out->tips_removed += live ? 0U : 1U;
+      out->tips_moved += moved ? 1U : 0U;
+      if (moved && orr.collapses == 0 && !verify::within_reach_of_tip(opt.position(v), s.input, v, faces_before)) {
+        return "tip " + std::to_string(v) + " out of its reach";
+      }
     }
   }
-  if (out->creases_removed > orr.collapses) return "more crease vertices gone than collapses";
+  if (orr.fixed_vertices != corners || orr.sliding_vertices != creases || orr.tip_vertices != tips) {
+    return "fixed, sliding or tip vertices miscounted";
+  }
+  if (out->creases_removed + out->tips_removed > orr.collapses) {
+    return "more crease vertices and tips gone than collapses";
+  }
   return {};
 }
 
@@ -234,6 +260,8 @@ RC_GTEST_PROP(OptimizedEnhancement, MatchesReference, ()) {
   RC_CLASSIFY(enhanced.report.repair_flips > 0, "some inverted face flipped away");
   RC_CLASSIFY(enhanced.report.cap_flips > 0, "some cap flipped away");
   RC_CLASSIFY(enhanced.slid > 0, "crease vertices slid");
+  RC_CLASSIFY(enhanced.report.tip_vertices > 0, "has tips");
+  RC_CLASSIFY(enhanced.tips_moved > 0, "a tip moved");
   RC_CLASSIFY(enhanced.report.collapses > 0, "some short edge collapsed");
   RC_CLASSIFY(enhanced.report.splits > 0, "some long edge split");
 }
@@ -288,6 +316,69 @@ TEST(OptimizedEnhancement, MatchesReferenceWhereFeaturesCollapse) {
   }
 }
 
+// Enhances `mesh` over `surface` with `options` on both sides; expects the same soup bit for bit and the
+// same report, and returns the optimized side's.
+EnhanceResult expect_same_enhancement(const TriangleSoup& mesh, const InputSurface& surface,
+                                      const EnhanceOptions& options) {
+  reference::Mesh ref = reference::to_openmesh(mesh);
+  HalfEdgeMesh opt = HalfEdgeMesh::from_soup(mesh);
+  const EnhanceResult rr = reference::enhance(ref, surface, options);
+  const EnhanceResult orr = enhance(opt, surface, options);
+  EXPECT_EQ(verify::first_difference(opt.to_soup(), reference::to_soup(ref)), "");
+  EXPECT_EQ(orr, rr);
+  return orr;
+}
+
+// Tips (ALGORITHM.md 5.2) where they are common (verify::inputs_with_tips: cones, generated meshes at
+// rigidity 0.15), with the features pinned and random enhancement options (the length pass on in half of
+// them): the same bits and report on both sides, every tip counted, within its reach where nothing
+// collapsed (compare_enhancement). A tip moves in at least 30% of the cases (measured 56% over the default
+// run's 100, 42-52% for seeds 1, 2 and 3).
+TEST(OptimizedEnhancement, MatchesReferenceOnTips) {
+  std::size_t cases = 0, moved = 0;
+  const bool passed = rc::check("inputs with tips", [&] {
+    const verify::InputAtRigidity input = *verify::inputs_with_tips();
+    optimized::Setup s;  // qualified: inside a TEST, Setup is gtest's trap for a misspelt SetUp
+    s.input = input.soup;
+    s.mesh = converted(s.input);
+    s.target = s.input.triangles.size();
+    s.pinned = feature_vertices(s.input, input.rigidity);
+    RC_ASSERT(compare_decimation(s, false) == "");
+    Enhanced enhanced;
+    RC_ASSERT(compare_enhancement(s, random_enhance_options(), &enhanced, input.rigidity) == "");
+    RC_CLASSIFY(enhanced.tips_moved > 0, "a tip moved");
+    RC_CLASSIFY(enhanced.tips_removed > 0, "a tip collapsed");
+    ++cases;
+    moved += enhanced.tips_moved > 0 ? 1U : 0U;
+  });
+  EXPECT_TRUE(passed);
+  ASSERT_GT(cases, 0U);
+  const double share = 100.0 * static_cast<double>(moved) / static_cast<double>(cases);
+  std::printf("inputs with tips: a tip moved in %.0f%% of %zu cases\n", share, cases);
+  EXPECT_GE(share, 30.0);
+}
+
+// verify/support/cones.hpp's lopsided cone, whose apex, a tip, relaxation pulls within its reach at speed
+// 0.5 and beyond it at speed 1 (verify/reference/enhance_test.cpp shows which): the same bits and report on
+// both sides after one iteration and after the default 15, without the length pass and with it.
+TEST(OptimizedEnhancement, TipReachMatchesReference) {
+  const verify::LopsidedCone cone = verify::lopsided_cone(0.25);
+  const InputSurface surface(cone.input, cone.kRigidity);
+  for (const double speed : {0.5, 1.0}) {
+    for (const int iterations : {1, EnhanceOptions{}.iterations}) {
+      for (const bool equalise_lengths : {false, true}) {
+        SCOPED_TRACE(testing::Message() << "speed " << speed << ", " << iterations << " iterations, length pass "
+                                        << equalise_lengths);
+        EnhanceOptions options;
+        options.speed = speed;
+        options.iterations = iterations;
+        options.equalise_lengths = equalise_lengths;
+        EXPECT_EQ(expect_same_enhancement(cone.mesh, surface, options).tip_vertices, 1U);
+      }
+    }
+  }
+}
+
 // verify/support/folded_quad: the one fold only a repair flip takes out, on both sides with no vertex
 // moving (speed 0, no length pass).
 TEST(OptimizedEnhancement, RepairFlipMatchesReference) {
@@ -297,14 +388,7 @@ TEST(OptimizedEnhancement, RepairFlipMatchesReference) {
   still.slide_speed = 0.0;
   still.iterations = 2;
   still.equalise_lengths = false;
-  const InputSurface surface(folded.input, -1.5);
-  reference::Mesh ref = reference::to_openmesh(folded.mesh);
-  HalfEdgeMesh opt = HalfEdgeMesh::from_soup(folded.mesh);
-  const EnhanceResult rr = reference::enhance(ref, surface, still);
-  const EnhanceResult orr = enhance(opt, surface, still);
-  EXPECT_EQ(verify::first_difference(opt.to_soup(), reference::to_soup(ref)), "");
-  EXPECT_EQ(orr, rr);
-  EXPECT_EQ(orr.repair_flips, 1U);
+  EXPECT_EQ(expect_same_enhancement(folded.mesh, InputSurface(folded.input, -1.5), still).repair_flips, 1U);
 }
 
 // verify/support/standing_cap: the cap only a cap flip takes out, and its squat variant, whose cap flip
@@ -320,13 +404,7 @@ TEST(OptimizedEnhancement, CapFlipMatchesReference) {
     still.iterations = 1;
     still.equalise_lengths = false;
     still.flip_flatness = verify::kStandingCapFlatness;
-    const InputSurface surface(standing.mesh, -1.5);
-    reference::Mesh ref = reference::to_openmesh(standing.mesh);
-    HalfEdgeMesh opt = HalfEdgeMesh::from_soup(standing.mesh);
-    const EnhanceResult rr = reference::enhance(ref, surface, still);
-    const EnhanceResult orr = enhance(opt, surface, still);
-    EXPECT_EQ(verify::first_difference(opt.to_soup(), reference::to_soup(ref)), "");
-    EXPECT_EQ(orr, rr);
+    const EnhanceResult orr = expect_same_enhancement(standing.mesh, InputSurface(standing.mesh, -1.5), still);
     EXPECT_EQ(orr.cap_flips, squat ? 0U : 1U);
     EXPECT_EQ(orr.flips, orr.cap_flips);
   }
@@ -353,7 +431,8 @@ TEST(OptimizedEnhancement, MatchesReferenceOnCadMeshes) {
     EXPECT_GT(enhanced.report.sliding_vertices, enhanced.report.fixed_vertices);
     EXPECT_GT(enhanced.slid, enhanced.report.sliding_vertices / 4);
     std::cout << name << ": " << enhanced.slid << " of " << enhanced.report.sliding_vertices
-              << " crease vertices slid, " << enhanced.report.fixed_vertices << " fixed, "
+              << " crease vertices slid, " << enhanced.tips_moved << " of " << enhanced.report.tip_vertices
+              << " tips moved, " << enhanced.report.fixed_vertices << " fixed, "
               << enhanced.report.repair_flips << " repair flips, " << enhanced.report.collapses << " collapses, "
               << enhanced.report.splits << " splits\n";
   }

@@ -1,8 +1,11 @@
 // Geometry enhancement: flips change the connectivity and keep the vertex set and the face count;
 // the length pass's collapses and splits change both, by one vertex and two faces each, within the
-// face band; all keep the genus and every valence in 5..7. Fixed feature vertices stay where they are
-// and crease vertices on their two input crease edges unless a length-pass collapse removed them (known
-// answers on a box with unequally spaced edge vertices, properties on generated meshes and random boxes);
+// face band; all keep the genus and every valence in 5..7. Fixed feature vertices (corners) stay where
+// they are, crease vertices on their two input crease edges unless a length-pass collapse removed them
+// (known answers on a box with unequally spaced edge vertices, properties on generated meshes and random
+// boxes), and tips within their reach of their input positions unless the length pass collapsed or placed
+// them (a cone's apex pulled within its reach and refused beyond it, properties on cones and generated
+// meshes); the roles are found again by brute force (verify/support/brute_force_creases);
 // the length pass's roles (5.5.0: which vertex a collapse may remove into which, which edges may be
 // split) are checked one operation at a time, and its feature collapses shown to happen in a stated
 // share of pipeline runs on sharp creases; afterwards every vertex lies on the input
@@ -10,10 +13,10 @@
 // and no flip pass or iteration adds a face reversed against the input's normals. The pipeline
 // properties run the whole reference pipeline (conversion, pinned decimation, enhancement); without the
 // length pass they recompute every flip pass and iteration from the formulas of ALGORITHM.md 5.4-5.5,
-// bit for bit, and with it they check the promises of 5.6 after every number of iterations. On a
-// decimated mesh the length pass makes the edge lengths measurably more even. Hand-built, a fold that only
-// a repair flip takes out, a cap that only a cap flip takes out, and a cap whose flip the flatness
-// against the face that is not a cap refuses (5.5.1).
+// bit for bit (tips and their reach included), and with it they check the promises of 5.6 after every
+// number of iterations. On a decimated mesh the length pass makes the edge lengths measurably more even.
+// Hand-built, a fold that only a repair flip takes out, a cap that only a cap flip takes out, and a cap
+// whose flip the flatness against the face that is not a cap refuses (5.5.1).
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
@@ -27,6 +30,7 @@
 #include <iterator>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <random>
 #include <set>
@@ -50,19 +54,25 @@
 #include "reference/decimate.hpp"
 #include "reference/enhance.hpp"
 #include "reference/length_pass.hpp"
+#include "verify/support/brute_force_creases.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
+#include "verify/support/cones.hpp"
 #include "verify/support/folded_quad.hpp"
 #include "verify/support/inverted_faces.hpp"
 #include "verify/support/mesh_invariants.hpp"
 #include "verify/support/sharp_box.hpp"
 #include "verify/support/standing_cap.hpp"
 #include "verify/support/surface_distance.hpp"
+#include "verify/support/tip_reach.hpp"
 
 namespace mesh567::reference {
 namespace {
 
+using verify::BruteForceCreases;
 using verify::bounding_box_diagonal;
 using verify::distance_to_surface;
+using verify::target_edge_by_the_formula;
+using verify::within_reach_of_tip;
 
 double mean_edge_length(const TriangleSoup& soup) {
   double sum = 0.0;
@@ -88,31 +98,6 @@ bool is_567(const TriangleSoup& soup) {
 }
 
 using Creases = std::vector<std::optional<CreaseEnds>>;
-
-//! ALGORITHM.md 5.2's crease vertices found again from the face lists: the two faces of every edge, by
-//! a map instead of crease_vertices' sorted list.
-Creases creases_by_brute_force(const TriangleSoup& input, double rigidity) {
-  std::map<std::pair<VertexIndex, VertexIndex>, std::vector<Vec3>> sides;
-  for (Triangle t : input.triangles) {
-    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-    const Vec3 n = numeric::unit_normal(input.positions[t[0]], input.positions[t[1]], input.positions[t[2]]);
-    for (std::size_t k = 0; k < 3; ++k) {
-      sides[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}].push_back(n);
-    }
-  }
-  std::vector<std::set<VertexIndex>> ends(input.positions.size());
-  for (const auto& [edge, normals] : sides) {
-    if (normals.size() == 2 && dot(normals[0], normals[1]) < rigidity) {
-      ends[edge.first].insert(edge.second);
-      ends[edge.second].insert(edge.first);
-    }
-  }
-  Creases creases(input.positions.size());
-  for (std::size_t v = 0; v < ends.size(); ++v) {
-    if (ends[v].size() == 2) creases[v] = CreaseEnds{*ends[v].begin(), *ends[v].rbegin()};
-  }
-  return creases;
-}
 
 //! The distance from p to segment [a, b], in extended precision.
 long double distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
@@ -151,14 +136,18 @@ MeshState state_of(const Mesh& mesh) {
 }
 
 //! Everything enhancement promises about positions and connectivity (ALGORITHM.md 5.6), for a mesh whose
-//! vertex handle i < input size was input vertex i (`feature` and `crease` are indexed by it): the vertex
+//! vertex handle i < input size was input vertex i (`classes`, the input's features, crease vertices, tips
+//! and corners found by brute force, are indexed by it): the vertex
 //! set changes only by the splits' appended vertices and the collapses' removed ones, each changing the
 //! face count by two, so the Euler characteristic is kept and the face count stays within the band of
 //! 5.5.0 around the count at the start; the face list changes only when something flipped, split or
 //! collapsed; a 5-6-7 mesh stays 5-6-7; no vertex added is a feature (each is appended past the slots,
-//! so it is no input vertex); every fixed vertex stays, bitwise unmoved; every crease vertex either stays
-//! on its slide domain or is gone, and then it is one of the vertices removed, which the collapses bound;
-//! fixed_vertices and sliding_vertices count the live fixed and crease vertices at the start; a face that
+//! so it is no input vertex); every fixed vertex (corner) stays, bitwise unmoved; every crease vertex either
+//! stays on its slide domain or is gone, and then it is one of the vertices removed, which the collapses
+//! bound, as is every tip that is gone; when nothing collapsed (no length-pass placement can have moved a
+//! tip: a split moves no vertex there was) every tip is within its reach of its input position;
+//! fixed_vertices, sliding_vertices and tip_vertices count the live corners, crease vertices and tips at
+//! the start; a face that
 //! is degenerate afterwards was there, degenerate, before (every face a move, a flip or a length-pass
 //! operation touches is tested not to be); and every other vertex lies on the input surface unless the
 //! guard refused all its moves, which leaves it where it was or, after a collapse placed it at the removed
@@ -166,7 +155,7 @@ MeshState state_of(const Mesh& mesh) {
 //! many vertices were left off the surface; `creases_removed`, when given, gets how many crease vertices
 //! are gone.
 std::size_t check_enhanced(const MeshState& before, const MeshState& after, const TriangleSoup& input,
-                           const std::vector<bool>& feature, const Creases& crease, const EnhanceResult& result,
+                           const BruteForceCreases& classes, const EnhanceResult& result,
                            std::size_t* creases_removed = nullptr) {
   std::map<VertexIndex, std::size_t> was;  // handle -> soup vertex before
   for (std::size_t k = 0; k < before.handle.size(); ++k) was[before.handle[k]] = k;
@@ -177,7 +166,7 @@ std::size_t check_enhanced(const MeshState& before, const MeshState& after, cons
     RC_ASSERT(h >= before.slots);
     RC_ASSERT(h < before.slots + result.splits);
     // (Evaluated first: RC_ASSERT takes its expression apart, so || would not short-circuit.)
-    const bool is_feature = h < feature.size() && feature[h];
+    const bool is_feature = h < classes.features.size() && classes.features[h];
     RC_ASSERT(!is_feature);
     ++added;
   }
@@ -200,23 +189,26 @@ std::size_t check_enhanced(const MeshState& before, const MeshState& after, cons
   }
   if (is_567(before.soup)) RC_ASSERT(is_567(after.soup));
 
-  // Fixed vertices are never deleted; a crease vertex may be, by a collapse (so it is among removed_at,
-  // which the collapses bound, above). The counts are of the features live at the start.
+  // Fixed vertices are never deleted; a crease vertex or a tip may be, by a collapse (so it is among
+  // removed_at, which the collapses bound, above). The counts are of the features live at the start.
   std::size_t fixed_at_start = 0;
   std::size_t creases_at_start = 0;
+  std::size_t tips_at_start = 0;
   std::size_t creases_gone = 0;
   for (const VertexIndex h : before.handle) {
-    if (h >= feature.size() || !feature[h]) continue;
-    if (crease[h]) {
+    if (classes.crease(h)) {
       ++creases_at_start;
       if (!is.contains(h)) ++creases_gone;
-    } else {
+    } else if (classes.tip(h)) {
+      ++tips_at_start;
+    } else if (classes.corner(h)) {
       ++fixed_at_start;
       RC_ASSERT(is.contains(h));
     }
   }
   RC_ASSERT(result.fixed_vertices == fixed_at_start);
   RC_ASSERT(result.sliding_vertices == creases_at_start);
+  RC_ASSERT(result.tip_vertices == tips_at_start);
   RC_ASSERT(creases_gone <= result.collapses);
   if (creases_removed != nullptr) *creases_removed = creases_gone;
   // Soup vertex order follows the handles, so a face's smallest soup index is its smallest handle and
@@ -242,12 +234,13 @@ std::size_t check_enhanced(const MeshState& before, const MeshState& after, cons
   for (std::size_t k = 0; k < after.soup.positions.size(); ++k) {
     const VertexIndex h = after.handle[k];
     const Vec3& p = after.soup.positions[k];
-    if (h < feature.size() && feature[h]) {
-      if (crease[h]) {
-        RC_ASSERT(on_slide_domain(p, input, h, *crease[h], tolerance));
-      } else {
-        RC_ASSERT(p == input.positions[h]);
-      }
+    if (classes.crease(h)) {
+      const std::set<VertexIndex>& ends = classes.crease_neighbours[h];
+      RC_ASSERT(on_slide_domain(p, input, h, CreaseEnds{*ends.begin(), *ends.rbegin()}, tolerance));
+    } else if (classes.corner(h)) {
+      RC_ASSERT(p == input.positions[h]);
+    } else if (classes.tip(h) && result.collapses == 0) {
+      RC_ASSERT(within_reach_of_tip(p, input, h, faces));
     }
     if (verify::within_distance_of_surface(p, input, tolerance)) continue;
     RC_ASSERT(result.rejected_moves >= result.iterations);
@@ -290,24 +283,28 @@ RC_GTEST_PROP(Enhance, JitteredMeshReturnsOntoTheSurface, ()) {
   options.iterations = *rc::gen::inRange(1, 12);
   const EnhanceResult result = enhance(mesh, InputSurface(input, rigidity), options);
   RC_ASSERT(result.iterations == static_cast<std::size_t>(options.iterations));
-  const Creases crease = creases_by_brute_force(input, rigidity);
-  std::size_t sliding = 0;
-  for (std::size_t v = 0; v < feature.size(); ++v) sliding += feature[v] && crease[v] ? 1U : 0U;
-  RC_ASSERT(result.fixed_vertices + result.sliding_vertices ==
+  // Every input vertex is live at the start, so every feature is counted as one of the three kinds.
+  const BruteForceCreases classes = verify::brute_force_creases(input, rigidity);
+  const std::vector<bool> tips = classes.tips();
+  RC_ASSERT(result.fixed_vertices + result.sliding_vertices + result.tip_vertices ==
             static_cast<std::size_t>(std::count(feature.begin(), feature.end(), true)));
-  RC_ASSERT(result.sliding_vertices == sliding);
+  RC_ASSERT(result.tip_vertices == static_cast<std::size_t>(std::count(tips.begin(), tips.end(), true)));
   const MeshState after = state_of(mesh);
   if (validate(before.soup).valid) RC_ASSERT(validate(after.soup).valid);
-  const std::size_t off_surface = check_enhanced(before, after, input, feature, crease, result);
+  const std::size_t off_surface = check_enhanced(before, after, input, classes, result);
   RC_CLASSIFY(off_surface > 0, "guard kept a vertex off the surface");
+  RC_CLASSIFY(result.tip_vertices > 0, "has tips");
   RC_CLASSIFY(result.collapses > 0, "collapsed a short edge");
   RC_CLASSIFY(result.splits > 0, "split a long edge");
 }
 
 //! ALGORITHM.md 5.4-5.5 recomputed on the soup, with neither OpenMesh nor the search grid nor the core
 //! helpers: brute-force nearest input triangle, stars, rings and normals rebuilt from the face lists.
-//! `fixed` and `crease` (its input crease ends) are per soup vertex and, in this test, soup vertex
-//! i < input size is input vertex i.
+//! `fixed`, `crease` (its input crease ends) and `tip` are per soup vertex and, in this test, soup vertex k
+//! is input vertex input_index[k] (when it is a feature). A tip is relaxed and projected as a vertex that
+//! is no feature, its correspondence the nearest corner as theirs, and a candidate of it is safe only
+//! within 0.25 L of its input position, L the target edge of 5.5.0 over the mesh's faces (with no length
+//! pass here).
 //! `reversed` and `inverted` hold the numbers of reversed and of inverted faces (5.4) before the first
 //! iteration and after each flip pass and each iteration.
 struct Recomputed {
@@ -338,8 +335,8 @@ double largest_cosine_by_the_formula(const Vec3& p0, const Vec3& p1, const Vec3&
 }
 
 Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<bool>& fixed, const Creases& crease,
-                                   const TriangleSoup& input, const std::vector<VertexIndex>& input_index,
-                                   const EnhanceOptions& options) {
+                                   const std::vector<bool>& tip, const TriangleSoup& input,
+                                   const std::vector<VertexIndex>& input_index, const EnhanceOptions& options) {
   const auto canonical = [](Triangle t) {
     std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
     return t;
@@ -429,14 +426,16 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
     return dot(cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]), cross(r[1] - r[0], r[2] - r[0])) < 0.0;
   };
   std::size_t refused_as_inverted = 0;
+  const double reach = 0.25 * target_edge_by_the_formula(input, mesh.triangles.size());
   const auto worst_cosine = [&](std::size_t v, const std::vector<Vec3>& q) {
     double worst = 0.0;
     for (const Triangle& t : faces_around[v]) worst = std::max(worst, largest_cosine_by_the_formula(q[t[0]], q[t[1]], q[t[2]]));
     return worst;
   };
   // Evaluates the candidate by trying it: v at x with correspondence k, then restores v; the angle rule
-  // applies to the relaxed proposal only.
+  // applies to the relaxed proposal only, the reach to a tip's every candidate.
   const auto safe = [&](std::size_t v, const Vec3& x, VertexIndex k, std::vector<Vec3>& q, bool keep_angles) {
+    const bool within_reach = !tip[v] || squared_norm(x - in[input_index[v]]) <= reach * reach;
     const Vec3 position = q[v];
     const VertexIndex correspondence = c[v];
     std::vector<bool> was_upright;
@@ -448,7 +447,7 @@ Recomputed enhance_by_the_formulas(const TriangleSoup& mesh, const std::vector<b
     const double worst_before = worst_cosine(v, q);
     q[v] = x;
     c[v] = k;
-    bool ok = !keep_angles || worst_cosine(v, q) <= worst_before;
+    bool ok = within_reach && (!keep_angles || worst_cosine(v, q) <= worst_before);
     bool inverts = false;
     for (std::size_t f = 0; f < faces_around[v].size(); ++f) {
       const Triangle& t = faces_around[v][f];
@@ -679,8 +678,7 @@ void check_single_moves(const std::vector<Vec3>& from, const std::vector<Vec3>& 
 struct PipelineStart {
   const TriangleSoup& input;
   const InputSurface& surface;
-  const std::vector<bool>& feature;  // per input vertex, so per handle below the input's vertex count
-  const Creases& crease;
+  const BruteForceCreases& classes;  // per input vertex, so per handle below the input's vertex count
   const Mesh& decimated;
   const MeshState& before;
 };
@@ -700,23 +698,30 @@ void check_without_length_pass(const PipelineStart& start) {
   RC_ASSERT(result.splits == 0U);
   RC_ASSERT(after.handle == start.before.handle);
   RC_ASSERT(validate(after.soup).valid);
-  RC_ASSERT(check_enhanced(start.before, after, input, start.feature, start.crease, result) == 0U);
+  RC_ASSERT(check_enhanced(start.before, after, input, start.classes, result) == 0U);
 
   const std::vector<VertexIndex>& input_index = start.before.handle;
+  const Creases input_crease = start.classes.creases();
   std::vector<bool> fixed(input_index.size());
+  std::vector<bool> tip(input_index.size());
   Creases crease(input_index.size());
   for (std::size_t k = 0; k < input_index.size(); ++k) {
-    if (input_index[k] >= start.feature.size() || !start.feature[input_index[k]]) continue;
-    crease[k] = start.crease[input_index[k]];
-    fixed[k] = !crease[k];
+    fixed[k] = start.classes.corner(input_index[k]);
+    tip[k] = start.classes.tip(input_index[k]);
+    if (input_index[k] < input_crease.size()) crease[k] = input_crease[input_index[k]];
   }
-  const Recomputed recomputed = enhance_by_the_formulas(before, fixed, crease, input, input_index, options);
+  const Recomputed recomputed = enhance_by_the_formulas(before, fixed, crease, tip, input, input_index, options);
   RC_ASSERT(recomputed.positions == after.soup.positions);
   RC_ASSERT(recomputed.triangles == after.soup.triangles);
   RC_ASSERT(recomputed.rejected_moves == result.rejected_moves);
   RC_ASSERT(recomputed.flips == result.flips);
   RC_ASSERT(recomputed.repair_flips == result.repair_flips);
   RC_ASSERT(recomputed.cap_flips == result.cap_flips);
+  bool tip_moved = false;
+  for (std::size_t k = 0; k < tip.size(); ++k) {
+    tip_moved = tip_moved || (tip[k] && after.soup.positions[k] != before.positions[k]);
+  }
+  RC_CLASSIFY(tip_moved, "a tip moved within its reach");
   RC_CLASSIFY(recomputed.regularity_only_flips > 0, "flipped for regular valences only");
   RC_CLASSIFY(recomputed.repair_flips > 0, "flipped an inverted face away");
   RC_CLASSIFY(recomputed.cap_flips > 0, "cap flip");
@@ -763,7 +768,7 @@ EnhanceResult check_with_length_pass(const PipelineStart& start) {
     result = enhance(mesh, start.surface, options);
     const MeshState after = state_of(mesh);
     RC_ASSERT(validate(after.soup).valid);
-    RC_ASSERT(check_enhanced(start.before, after, start.input, start.feature, start.crease, result) == 0U);
+    RC_ASSERT(check_enhanced(start.before, after, start.input, start.classes, result) == 0U);
     // 5.6: inverted faces are a function of positions and connectivity, and no operation adds one.
     RC_ASSERT(verify::inverted_faces_by_brute_force(after.soup, start.input) <= inverted_before);
     // The first k iterations of this run are those of the run of k + 1.
@@ -782,12 +787,13 @@ EnhanceResult check_with_length_pass(const PipelineStart& start) {
     collapses = result.collapses;
     splits = result.splits;
   }
-  const bool crease_gone = std::any_of(gone.begin(), gone.end(), [&](VertexIndex h) {
-    return h < start.feature.size() && start.feature[h];
-  });
+  const bool crease_gone =
+      std::any_of(gone.begin(), gone.end(), [&](VertexIndex h) { return start.classes.crease(h); });
+  const bool tip_gone = std::any_of(gone.begin(), gone.end(), [&](VertexIndex h) { return start.classes.tip(h); });
   RC_CLASSIFY(result.collapses > 0, "collapsed a short edge");
   RC_CLASSIFY(result.splits > 0, "split a long edge");
   RC_CLASSIFY(crease_gone, "collapsed a crease vertex");
+  RC_CLASSIFY(tip_gone, "collapsed a tip");
   return result;
 }
 
@@ -795,13 +801,12 @@ EnhanceResult check_with_length_pass(const PipelineStart& start) {
 //! enhancement without and with the length pass. Returns the default enhancement's result for
 //! classification.
 EnhanceResult check_pipeline(const TriangleSoup& input) {
-  const std::vector<bool> feature = feature_vertices(input, 0.15);
-  const Creases input_crease = creases_by_brute_force(input, 0.15);
+  const BruteForceCreases classes = verify::brute_force_creases(input, 0.15);
   Mesh mesh = to_openmesh(input);
   convert_to_567(mesh);
   DecimateOptions decimate_options;
   decimate_options.target_faces = input.triangles.size();
-  decimate_options.pinned = feature;
+  decimate_options.pinned = feature_vertices(input, 0.15);
   const InputSurface surface(input, 0.15);
   decimate_options.surface = &surface;
   decimate(mesh, decimate_options);
@@ -810,10 +815,11 @@ EnhanceResult check_pipeline(const TriangleSoup& input) {
   // Conversion and decimation leave every vertex on the input (ALGORITHM.md 3.4, 4.3), so that the
   // guard's refusals below never strand one off it.
   RC_ASSERT(verify::positions_off_surface(before.soup, input).empty());
-  const PipelineStart start{input, surface, feature, input_crease, mesh, before};
+  const PipelineStart start{input, surface, classes, mesh, before};
   check_without_length_pass(start);
   const EnhanceResult result = check_with_length_pass(start);
   RC_CLASSIFY(result.sliding_vertices > 0, "crease vertices slide");
+  RC_CLASSIFY(result.tip_vertices > 0, "has tips");
   return result;
 }
 
@@ -843,18 +849,14 @@ RC_GTEST_PROP(Enhance, WholePipelineOnAnyMeshesStaysValid, ()) {
 // operation that passes, on the mesh as it is, so the mesh before and after show exactly what it did:
 // the removed vertex and its survivor (the vertex that took its place in its faces), or the edge split
 // (the vertex pair that stopped being an edge and whose landed midpoint the new vertex is at). Each is
-// held to the roles' table of ALGORITHM.md 5.5.0, written out here: a fixed vertex is never removed; a
+// held to the roles' table of ALGORITHM.md 5.5.0, written out here, with the roles from the brute-force
+// classification (verify/support/brute_force_creases; a tip is free): a fixed vertex is never removed; a
 // crease vertex only into a feature vertex along a crease edge of the mesh (the dot product of its two
-// faces' unit normals below the rigidity); a free vertex into its larger free neighbour or into a
-// feature; a feature survivor keeps its position and correspondence bit for bit and no other vertex
-// moves; no edge with exactly one feature endpoint is split, one between two features only off a crease
-// edge of the mesh; and the mesh stays valid, 5-6-7 and of its Euler characteristic, with no more
+// faces' unit normals below the rigidity); a free vertex, a tip too, into its larger free neighbour or
+// into a feature; a feature survivor keeps its position and correspondence bit for bit and no other
+// vertex moves; no edge with exactly one feature endpoint is split, one between two features only off a
+// crease edge of the mesh; and the mesh stays valid, 5-6-7 and of its Euler characteristic, with no more
 // inverted faces than before.
-
-LengthRole role_of(VertexIndex v, const InputSurface& surface) {
-  if (v >= surface.features().size() || !surface.features()[v]) return LengthRole::kFree;
-  return surface.creases()[v] ? LengthRole::kCrease : LengthRole::kFixed;
-}
 
 bool same_bits(const Vec3& a, const Vec3& b) {
   return std::bit_cast<std::array<std::uint64_t, 3>>(a) == std::bit_cast<std::array<std::uint64_t, 3>>(b);
@@ -907,6 +909,8 @@ Snapshot snapshot(const Mesh& mesh) {
 }
 
 struct ProbeCounts {
+  std::size_t tips_removed = 0;
+  std::size_t tips_placed = 0;  // collapses whose survivor was a tip and moved
   std::size_t free_into_free = 0;
   std::size_t free_into_feature = 0;
   std::size_t crease_into_feature = 0;
@@ -917,18 +921,20 @@ struct ProbeCounts {
 //! What a length pass needs, set up as enhance() sets it up before its first iteration (5.4, 5.5.0).
 struct PassState {
   const InputSurface& surface;
+  BruteForceCreases classes;
   std::vector<Vec3> normals;
   InversionCheck inversion;
   LengthTargets targets;
   std::vector<VertexIndex> correspondence;
   std::size_t live_faces = 0;
 
-  PassState(const Mesh& mesh, const InputSurface& s)
-      : surface(s), normals(numeric::vertex_normals(s.stars())), inversion(s), correspondence(mesh.n_vertices(), 0) {
+  PassState(const Mesh& mesh, const InputSurface& s, const TriangleSoup& input)
+      : surface(s), classes(verify::brute_force_creases(input, s.rigidity())),
+        normals(numeric::vertex_normals(s.stars())), inversion(s), correspondence(mesh.n_vertices(), 0) {
     for (const auto v : mesh.vertices()) {
       const auto i = static_cast<VertexIndex>(v.idx());
       correspondence[i] =
-          role_of(i, s) != LengthRole::kFree ? i : s.nearest_corner(to_vec3(mesh.point(v)));
+          classes.length_role(i) != LengthRole::kFree ? i : s.nearest_corner(to_vec3(mesh.point(v)));
     }
     for ([[maybe_unused]] const auto f : mesh.faces()) ++live_faces;
     targets = length_targets(s.area(), live_faces);
@@ -990,7 +996,7 @@ bool probe_one_operation(Mesh& mesh, PassState& pass, bool collapse, const Trian
     // makes, so the faces alone may leave two candidates; the collapse keeps the rules when one of them,
     // with the positions, does.
     const std::set<Triangle> faces_after = after.faces();
-    const LengthRole removed = role_of(x, pass.surface);
+    const LengthRole removed = pass.classes.length_role(x);
     RC_ASSERT(removed != LengthRole::kFixed);
     std::vector<LengthRole> consistent;  // the roles of the candidates that keep the rules
     for (const VertexIndex s : before.ring(x)) {
@@ -1006,7 +1012,7 @@ bool probe_one_operation(Mesh& mesh, PassState& pass, bool collapse, const Trian
       std::set_symmetric_difference(collapsed.begin(), collapsed.end(), faces_after.begin(), faces_after.end(),
                                     std::back_inserter(differ));
       if (!differ.empty() && differ.size() != 4) continue;
-      const LengthRole survivor = role_of(s, pass.surface);
+      const LengthRole survivor = pass.classes.length_role(s);
       bool keeps = norm(before.at.at(s) - before.at.at(x)) < pass.targets.shortest;
       if (removed == LengthRole::kCrease) {
         keeps = keeps && survivor != LengthRole::kFree && before.crease_edge(x, s, rigidity);
@@ -1033,12 +1039,16 @@ bool probe_one_operation(Mesh& mesh, PassState& pass, bool collapse, const Trian
     } else if (into_free) {
       ++counts.free_into_free;
     }
+    counts.tips_removed += pass.classes.tip(x) ? 1U : 0U;
+    for (const auto& [v, p] : after.at) {
+      counts.tips_placed += pass.classes.tip(v) && !same_bits(p, before.at.at(v)) ? 1U : 0U;
+    }
     return true;
   }
   RC_ASSERT(after.slots == before.slots + 1);
   const auto n = static_cast<VertexIndex>(before.slots);
   RC_ASSERT(after.at.contains(n));
-  RC_ASSERT(role_of(n, pass.surface) == LengthRole::kFree);
+  RC_ASSERT(pass.classes.length_role(n) == LengthRole::kFree);
   for (const auto& [v, p] : before.at) RC_ASSERT(after.at.contains(v));
   others_unchanged(n);
   // The edge split: a pair (a, b) of n's neighbours that was an edge and is not one now, with n at its
@@ -1070,8 +1080,8 @@ bool probe_one_operation(Mesh& mesh, PassState& pass, bool collapse, const Trian
       std::set_symmetric_difference(split.begin(), split.end(), faces_after.begin(), faces_after.end(),
                                     std::back_inserter(differ));
       if (differ.size() != 4) continue;
-      const bool a_free = role_of(a, pass.surface) == LengthRole::kFree;
-      const bool b_free = role_of(b, pass.surface) == LengthRole::kFree;
+      const bool a_free = pass.classes.length_role(a) == LengthRole::kFree;
+      const bool b_free = pass.classes.length_role(b) == LengthRole::kFree;
       const bool keeps = norm(before.at.at(b) - before.at.at(a)) > pass.targets.longest && a_free == b_free &&
                          (a_free || !before.crease_edge(a, b, rigidity));
       if (keeps) consistent_free.push_back(a_free);
@@ -1086,7 +1096,7 @@ bool probe_one_operation(Mesh& mesh, PassState& pass, bool collapse, const Trian
 //! Up to `steps` single collapses, then up to `steps` single splits, from `mesh` as enhancement starts.
 ProbeCounts probe_length_pass(const Mesh& start, const InputSurface& surface, const TriangleSoup& input, int steps) {
   Mesh mesh = start;
-  PassState pass(mesh, surface);
+  PassState pass(mesh, surface, input);
   ProbeCounts counts;
   for (int i = 0; i < steps && probe_one_operation(mesh, pass, true, input, counts); ++i) {
   }
@@ -1109,12 +1119,14 @@ Mesh decimated_for_enhancement(const TriangleSoup& input, const InputSurface& su
 }
 
 RC_GTEST_PROP(Enhance, LengthPassRolesOneOperationAtATime, ()) {
-  const TriangleSoup input = *rc::gen::oneOf(verify::sharp_box(), verify::crowded_crease_box(),
+  const TriangleSoup input = *rc::gen::oneOf(verify::sharp_box(), verify::crowded_crease_box(), verify::cones(),
                                              rc::gen::resize(25, verify::any_mesh()));
   const InputSurface surface(input, *rc::gen::element(0.15, 0.5, 0.9));
   const Mesh mesh = decimated_for_enhancement(input, surface);
   RC_ASSERT(validate(to_soup(mesh)).valid);
   const ProbeCounts counts = probe_length_pass(mesh, surface, input, 40);
+  RC_CLASSIFY(counts.tips_removed > 0, "a tip removed");
+  RC_CLASSIFY(counts.tips_placed > 0, "a tip placed");
   RC_CLASSIFY(counts.free_into_free > 0, "free into free");
   RC_CLASSIFY(counts.free_into_feature > 0, "free into a feature");
   RC_CLASSIFY(counts.crease_into_feature > 0, "crease vertex into a feature");
@@ -1124,7 +1136,8 @@ RC_GTEST_PROP(Enhance, LengthPassRolesOneOperationAtATime, ()) {
 
 // The theorem with the new operations running, through the whole reference pipeline (conversion, decimation
 // with the features pinned, the default enhancement): the promises of 5.6 (check_enhanced: fixed vertices
-// bitwise unmoved, crease vertices on their slide domains or collapsed, the vertex and face counts, the
+// bitwise unmoved, crease vertices on their slide domains or collapsed, tips on the input or collapsed, the
+// vertex and face counts, the
 // Euler characteristic; every valence in 5..7, validity, no new inverted face), and the new operations do
 // happen. Two families, 100 cases each (1000 in the soak): boxes whose long edges are crowded with crease
 // vertices (rigidity 0.15), where enhancement removes a crease vertex in at least 7% of the cases (measured
@@ -1145,7 +1158,7 @@ Shares run_pipeline_with_length_pass(const rc::Gen<TriangleSoup>& inputs, double
   const bool passed = rc::check(name, [&] {
     const TriangleSoup input = *inputs;
     const InputSurface surface(input, rigidity);
-    const Creases crease = creases_by_brute_force(input, rigidity);
+    const BruteForceCreases classes = verify::brute_force_creases(input, rigidity);
     const Mesh decimated = decimated_for_enhancement(input, surface);
     const MeshState before = state_of(decimated);
     RC_ASSERT(validate(before.soup).valid);
@@ -1155,7 +1168,7 @@ Shares run_pipeline_with_length_pass(const rc::Gen<TriangleSoup>& inputs, double
     RC_ASSERT(validate(after.soup).valid);
     if (is_567(before.soup)) RC_ASSERT(is_567(after.soup));
     std::size_t removed = 0;
-    RC_ASSERT(check_enhanced(before, after, input, surface.features(), crease, result, &removed) == 0U);
+    RC_ASSERT(check_enhanced(before, after, input, classes, result, &removed) == 0U);
     RC_ASSERT(verify::inverted_faces_by_brute_force(after.soup, input) <=
               verify::inverted_faces_by_brute_force(before.soup, input));
     const ProbeCounts counts = probe_length_pass(decimated, surface, input, 40);
@@ -1185,6 +1198,57 @@ TEST(Enhance, LengthPassCollapsesFreeVerticesIntoFeatures) {
       run_pipeline_with_length_pass(rc::gen::resize(15, verify::closed_mesh()), 0.9, "closed meshes at rigidity 0.9");
   ASSERT_GT(shares.cases, 0U);
   EXPECT_GE(shares.share(shares.free_into_feature), 5.0);
+}
+
+// Tips (5.2) through the reference pipeline (conversion, decimation with the features pinned) on inputs
+// that have them (verify::inputs_with_tips: cones, generated meshes at rigidity 0.15): without the length
+// pass every tip stays within its reach of its input position (check_enhanced, as nothing collapses), with
+// it every tip is on the input or collapsed; both times tip_vertices counts the tips live at the start (by
+// brute force). A tip moves in at least 30% of the cases (measured 71% over the default run's 100, 64-71%
+// for seeds 1, 2 and 3) and the length pass collapses one in some (measured 9%; 5-11%).
+TEST(Enhance, TipsMoveWithinTheirReachAndStayOnTheInput) {
+  std::size_t cases = 0, moved = 0, collapsed = 0;
+  const bool passed = rc::check("inputs with tips", [&] {
+    const verify::InputAtRigidity input = *verify::inputs_with_tips();
+    const InputSurface surface(input.soup, input.rigidity);
+    const BruteForceCreases classes = verify::brute_force_creases(input.soup, input.rigidity);
+    const Mesh decimated = decimated_for_enhancement(input.soup, surface);
+    const MeshState before = state_of(decimated);
+    RC_ASSERT(validate(before.soup).valid);
+    bool tip_moved = false, tip_collapsed = false;
+    for (const bool equalise_lengths : {false, true}) {
+      Mesh mesh = decimated;
+      EnhanceOptions options;
+      options.equalise_lengths = equalise_lengths;
+      const EnhanceResult result = enhance(mesh, surface, options);
+      const MeshState after = state_of(mesh);
+      RC_ASSERT(validate(after.soup).valid);
+      RC_ASSERT(check_enhanced(before, after, input.soup, classes, result) == 0U);
+      const std::set<VertexIndex> live(after.handle.begin(), after.handle.end());
+      for (std::size_t k = 0; k < before.handle.size(); ++k) {
+        const VertexIndex h = before.handle[k];
+        if (!classes.tip(h)) continue;
+        if (!live.contains(h)) {
+          tip_collapsed = true;
+        } else if (!equalise_lengths) {
+          tip_moved = tip_moved || after.soup.positions[k] != before.soup.positions[k];
+        }
+      }
+    }
+    RC_CLASSIFY(tip_moved, "a tip moved");
+    RC_CLASSIFY(tip_collapsed, "a tip collapsed");
+    ++cases;
+    moved += tip_moved ? 1U : 0U;
+    collapsed += tip_collapsed ? 1U : 0U;
+  });
+  EXPECT_TRUE(passed);
+  ASSERT_GT(cases, 0U);
+  const auto share = [&](std::size_t k) { return 100.0 * static_cast<double>(k) / static_cast<double>(cases); };
+  std::printf("inputs with tips, %zu cases: a tip moved (no length pass) in %.0f%%, one collapsed by the length "
+              "pass in %.0f%%\n",
+              cases, share(moved), share(collapsed));
+  EXPECT_GE(share(moved), 30.0);
+  EXPECT_GT(collapsed, 0U);
 }
 
 RC_GTEST_PROP(Enhance, ResultDependsOnVertexIndicesAndPositionsOnly, ()) {
@@ -1470,6 +1534,68 @@ TEST(Enhance, CapFlipRefusesFacesSteepAgainstTheFaceThatIsNotACap) {
   EXPECT_EQ(to_soup(mesh), before);
 }
 
+//! verify/support/cones.hpp's lopsided cone at its rigidity, enhanced by `iterations` at `speed` without the
+//! length pass; returns the apex's position afterwards.
+Vec3 enhanced_lopsided_apex(const verify::LopsidedCone& cone, double rigidity, double speed, int iterations,
+                            EnhanceResult* result = nullptr) {
+  Mesh mesh = to_openmesh(cone.mesh);
+  EnhanceOptions options;
+  options.speed = speed;
+  options.iterations = iterations;
+  options.equalise_lengths = false;
+  const EnhanceResult report = enhance(mesh, InputSurface(cone.input, rigidity), options);
+  EXPECT_TRUE(validate(to_soup(mesh)).valid);
+  if (result != nullptr) *result = report;
+  return to_vec3(mesh.point(Mesh::VertexHandle(0)));
+}
+
+// The lopsided cone's apex A, a tip with no crease edge (verify/support/cones.hpp), has its eight
+// neighbours on a circle around a point 0.25 from it towards the middle of side (A, b0, b1), so relaxation
+// pulls it down that side. Its reach is 0.25 L = 0.162 (L = 0.647 over the mesh's 32 faces). At speed 0.5
+// one iteration's proposal is about 0.12 away: A takes it, stays on the input and within its reach.
+TEST(Enhance, TipMovesTowardsItsNeighboursWithinItsReach) {
+  const verify::LopsidedCone cone = verify::lopsided_cone(0.25);
+  ASSERT_TRUE(validate(cone.input).valid);
+  ASSERT_TRUE(validate(cone.mesh).valid);
+  const BruteForceCreases classes = verify::brute_force_creases(cone.input, cone.kRigidity);
+  ASSERT_TRUE(classes.tip(0));
+  const double reach = 0.25 * target_edge_by_the_formula(cone.input, cone.mesh.triangles.size());
+  ASSERT_NEAR(reach, 0.162, 0.001);
+  EnhanceResult result;
+  const Vec3 apex = enhanced_lopsided_apex(cone, cone.kRigidity, 0.5, 1, &result);
+  EXPECT_EQ(result.tip_vertices, 1U);
+  EXPECT_EQ(result.sliding_vertices, 8U);
+  EXPECT_EQ(result.fixed_vertices, 0U);
+  const Vec3 moved = apex - cone.input.positions[0];
+  EXPECT_GT(norm(moved), 0.5 * reach);
+  EXPECT_TRUE(within_reach_of_tip(apex, cone.input, 0, cone.mesh.triangles.size()));
+  EXPECT_GT(dot(moved, Vec3{std::cos(std::numbers::pi / 8), std::sin(std::numbers::pi / 8), 0.0}), 0.0);
+  EXPECT_LE(distance_to_surface(apex, cone.input), 1e-12);
+}
+
+// The same apex at speed 1: one iteration's proposal is about 0.24 away, farther than the reach (0.162)
+// and nearer than twice it. As a vertex that is no feature (rigidity -1.5: none is) A takes it; as a tip
+// its reach refuses it, and the projection of where A is, A itself, is what it takes. Over 15 iterations
+// the neighbours spread around it and A moves in shorter steps, ending within its reach.
+TEST(Enhance, TipReachRefusesALongerMove) {
+  const verify::LopsidedCone cone = verify::lopsided_cone(0.25);
+  const Vec3& input_apex = cone.input.positions[0];
+  const double reach = 0.25 * target_edge_by_the_formula(cone.input, cone.mesh.triangles.size());
+  const Vec3 free_apex = enhanced_lopsided_apex(cone, -1.5, 1.0, 1);
+  ASSERT_GT(norm(free_apex - input_apex), reach);
+  ASSERT_LT(norm(free_apex - input_apex), 2.0 * reach);
+  EXPECT_LE(distance_to_surface(free_apex, cone.input), 1e-12);
+  EXPECT_EQ(enhanced_lopsided_apex(cone, cone.kRigidity, 1.0, 1), input_apex);
+
+  const Vec3 apex = enhanced_lopsided_apex(cone, cone.kRigidity, 1.0, EnhanceOptions{}.iterations);
+  EXPECT_NE(apex, input_apex);
+  EXPECT_TRUE(within_reach_of_tip(apex, cone.input, 0, cone.mesh.triangles.size()));
+  EXPECT_LE(distance_to_surface(apex, cone.input), 1e-12);
+  std::printf("lopsided cone's apex: %.4f from its input position after one iteration as a free vertex, %.4f as "
+              "a tip after %d (reach %.4f)\n",
+              norm(free_apex - input_apex), norm(apex - input_apex), EnhanceOptions{}.iterations, reach);
+}
+
 TEST(Enhance, UnreferencedInputVertexIsNeverACorrespondence) {
   // A stray input vertex right next to the mesh vertex must not capture it: it has no triangles.
   TriangleSoup input = verify::icosahedron();
@@ -1538,7 +1664,7 @@ TEST(CreaseVertices, BoxEdgeVertexHasTheCornersOfItsEdgeAsEnds) {
     EXPECT_EQ(first, (Vec3{0.0, p.y, p.z}));
     EXPECT_EQ(second, (Vec3{2.0, p.y, p.z}));
   }
-  EXPECT_EQ(crease, creases_by_brute_force(box, 0.15));
+  EXPECT_EQ(crease, verify::brute_force_creases(box, 0.15).creases());
 }
 
 TEST(CreaseVertices, NoneWhereNoVertexHasExactlyTwoCreaseEdges) {
@@ -1553,17 +1679,6 @@ TEST(CreaseVertices, NoneWhereNoVertexHasExactlyTwoCreaseEdges) {
     EXPECT_EQ(std::count(crease.begin(), crease.end(), std::nullopt), static_cast<long>(soup.positions.size()))
         << name << " at " << rigidity;
   }
-}
-
-RC_GTEST_PROP(CreaseVertices, MatchBruteForceAndAreFeatures, ()) {
-  const TriangleSoup input = *rc::gen::oneOf(verify::any_mesh(), verify::sharp_box());
-  const double rigidity = *rc::gen::element(0.15, 0.5, 0.9);
-  const Creases crease = crease_vertices(input, rigidity);
-  RC_ASSERT(crease == creases_by_brute_force(input, rigidity));
-  const std::vector<bool> feature = feature_vertices(input, rigidity);
-  for (std::size_t v = 0; v < crease.size(); ++v) RC_ASSERT(!crease[v] || feature[v]);
-  RC_CLASSIFY(std::count(crease.begin(), crease.end(), std::nullopt) < static_cast<long>(crease.size()),
-              "has crease vertices");
 }
 
 TEST(SlideProposal, NearestPointOfEitherSegmentToTheStep) {
@@ -1612,6 +1727,7 @@ TEST(Enhance, CreaseVertexMovesTowardEqualSpacingAlongItsEdgeAndCornersStay) {
     const EnhanceResult result = enhance(mesh, surface, options);
     EXPECT_EQ(result.fixed_vertices, 8U);
     EXPECT_EQ(result.sliding_vertices, 4U);
+    EXPECT_EQ(result.tip_vertices, 0U);
     const TriangleSoup after = to_soup(mesh);
     EXPECT_TRUE(validate(after).valid);
     for (std::size_t v = 0; v < 12; ++v) {
@@ -1653,7 +1769,7 @@ RC_GTEST_PROP(Enhance, CreaseVerticesOfABoxStayOnTheirEdges, ()) {
   RC_ASSERT(validate(after.soup).valid);
   const std::vector<bool> feature = feature_vertices(box, 0.15);
   std::size_t creases_removed = 0;
-  RC_ASSERT(check_enhanced(before, after, box, feature, crease, result, &creases_removed) == 0U);
+  RC_ASSERT(check_enhanced(before, after, box, verify::brute_force_creases(box, 0.15), result, &creases_removed) == 0U);
   std::size_t moved = 0;
   for (std::size_t v = 0; v < box.positions.size(); ++v) {
     if (!feature[v]) continue;
