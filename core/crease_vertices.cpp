@@ -20,8 +20,8 @@ std::vector<std::optional<CreaseEnds>> crease_vertices(const TriangleSoup& input
 
 CreaseAnalysis crease_analysis(const TriangleSoup& input_surface, double rigidity, const std::vector<bool>& features) {
   // Both ends of a crease edge are feature vertices, so only the sides between two of them are paired up
-  // (on a smooth scan, none). Each face's unit normal under both of its half-edges' undirected keys: after sorting, the two faces
-  // of an edge are adjacent entries.
+  // (on a smooth scan, none). Each face's unit normal under both of its half-edges' undirected keys: after
+  // sorting, the two faces of an edge are adjacent entries.
   struct Side {
     VertexIndex a;
     VertexIndex b;
