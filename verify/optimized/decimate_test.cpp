@@ -19,6 +19,7 @@
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <limits>
@@ -210,7 +211,9 @@ std::string compare_enhancement(const Setup& s, const EnhanceOptions& options, E
   // collapsed, no length-pass placement can have moved a tip, and it is within its reach.
   const verify::BruteForceCreases classes = verify::brute_force_creases(s.input, rigidity);
   std::size_t corners = 0, creases = 0, tips = 0;
-  for (Index v = 0; v < live_before.size(); ++v) {
+  // Only input vertices can be features; the vertices that conversion added have no input position.
+  const Index input_vertices = static_cast<Index>(s.input.positions.size());
+  for (Index v = 0; v < std::min(input_vertices, static_cast<Index>(live_before.size())); ++v) {
     if (!live_before[v]) continue;
     const bool live = opt.vertex_live(v);
     const bool moved = live && opt.position(v) != s.input.positions[v];
