@@ -20,6 +20,7 @@
 #include "verify/support/brute_force_creases.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
 #include "verify/support/cones.hpp"
+#include "verify/support/mesh_invariants.hpp"
 #include "verify/support/sharp_box.hpp"
 
 namespace mesh567::verify {
@@ -56,7 +57,7 @@ TEST(CreaseAnalysis, CreasesAndTipsAsByBruteForce) {
   });
   EXPECT_TRUE(passed);
   ASSERT_GT(cases, 0U);
-  const auto share = [&](std::size_t k) { return 100.0 * static_cast<double>(k) / static_cast<double>(cases); };
+  const auto share = [&](std::size_t k) { return verify::percent(k, cases); };
   std::printf("%zu cases: a tip with no crease edge in %.0f%%, one with one crease edge in %.0f%%\n", cases,
               share(with_bare_tip), share(with_crease_end));
   EXPECT_GE(share(with_bare_tip), 10.0);

@@ -310,7 +310,7 @@ TEST(OptimizedEnhancement, MatchesReferenceWhereFeaturesCollapse) {
     });
     EXPECT_TRUE(passed);
     ASSERT_GT(cases, 0U);
-    const double share = 100.0 * static_cast<double>(creases_removed) / static_cast<double>(cases);
+    const double share = verify::percent(creases_removed, cases);
     std::printf("%s: a crease vertex collapsed in %.0f%% of %zu cases\n", boxes ? "crowded crease boxes" : "closed meshes at 0.9",
                 share, cases);
     if (boxes) {
@@ -356,7 +356,7 @@ TEST(OptimizedEnhancement, MatchesReferenceOnTips) {
   });
   EXPECT_TRUE(passed);
   ASSERT_GT(cases, 0U);
-  const double share = 100.0 * static_cast<double>(moved) / static_cast<double>(cases);
+  const double share = verify::percent(moved, cases);
   std::printf("inputs with tips: a tip moved in %.0f%% of %zu cases\n", share, cases);
   EXPECT_GE(share, 30.0);
 }

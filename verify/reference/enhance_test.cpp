@@ -1150,7 +1150,7 @@ RC_GTEST_PROP(Enhance, LengthPassRolesOneOperationAtATime, ()) {
 // of the run.
 struct Shares {
   std::size_t cases = 0, crease_removed = 0, free_into_feature = 0, crease_into_feature = 0, feature_splits = 0;
-  double share(std::size_t k) const { return 100.0 * static_cast<double>(k) / static_cast<double>(cases); }
+  double share(std::size_t k) const { return verify::percent(k, cases); }
 };
 
 Shares run_pipeline_with_length_pass(const rc::Gen<TriangleSoup>& inputs, double rigidity, const char* name) {
@@ -1243,7 +1243,7 @@ TEST(Enhance, TipsMoveWithinTheirReachAndStayOnTheInput) {
   });
   EXPECT_TRUE(passed);
   ASSERT_GT(cases, 0U);
-  const auto share = [&](std::size_t k) { return 100.0 * static_cast<double>(k) / static_cast<double>(cases); };
+  const auto share = [&](std::size_t k) { return verify::percent(k, cases); };
   std::printf("inputs with tips, %zu cases: a tip moved (no length pass) in %.0f%%, one collapsed by the length "
               "pass in %.0f%%\n",
               cases, share(moved), share(collapsed));

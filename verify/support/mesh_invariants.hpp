@@ -2,7 +2,7 @@
 //! What the reference phase tests check on every output, counted straight from the soup with ordered sets
 //! (independent of compute_stats()): one-rings, the valence histogram, the Euler characteristic, and the
 //! validity-and-topology check that opens every phase contract. Plus the scaffolding those tests share:
-//! the soak size switch and the "run one phase on a soup" wrapper.
+//! the soak size switch, the share of cases a property printed, and the "run one phase on a soup" wrapper.
 
 #include <cstddef>
 #include <set>
@@ -23,6 +23,12 @@ static constexpr int property_size(int) { return 100; }
 #else
 static constexpr int property_size(int n) { return n; }
 #endif
+
+//! 100 * part / whole, the share in percent that the properties print and bound (how often a case reached
+//! what they classify). Precondition: whole > 0.
+inline double percent(std::size_t part, std::size_t whole) {
+  return 100.0 * static_cast<double>(part) / static_cast<double>(whole);
+}
 
 //! For every position (referenced or not) the set of vertices that follow it in some face (t[k] ->
 //! t[k+1]); on a closed oriented manifold that is its one-ring, and its size the valence. Precondition:
