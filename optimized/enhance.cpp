@@ -47,9 +47,10 @@ constexpr std::size_t kMinVerticesPerLevelRange = 32;
 // deciding the levels in order, the vertices of a level in any order or at once, decides every vertex
 // from exactly what the sequential pass decides it from. order := the positions in `movable` (ascending
 // vertex indices) by level, ascending within a level; level l is order[level_begin[l] .. level_begin[l + 1]).
+// `level` is scratch space kept from one iteration to the next (one entry per vertex slot).
 void acceptance_levels(const HalfEdgeMesh& mesh, std::span<const Index> movable, std::vector<std::size_t>& order,
-                       std::vector<std::size_t>& level_begin) {
-  std::vector<int> level(mesh.vertex_slots(), -1);
+                       std::vector<std::size_t>& level_begin, std::vector<int>& level) {
+  level.assign(mesh.vertex_slots(), -1);
   std::vector<std::size_t> count;
   for (const Index v : movable) {
     int l = 0;
@@ -444,6 +445,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
   std::vector<AcceptanceScratch> scratch_by_worker(workers);
   std::vector<std::size_t> order;
   std::vector<std::size_t> level_begin;
+  std::vector<int> level;
   ShapeCache shapes;
   shapes.reset(dense.face_slots());
   InversionCheck inversion(input_surface);
@@ -536,7 +538,7 @@ EnhanceResult enhance(HalfEdgeMesh& mesh, const InputSurface& input_surface, con
     if (workers == 1) {
       for (std::size_t i = 0; i < movable.size(); ++i) decide(i, scratch_by_worker[0]);
     } else {
-      acceptance_levels(dense, movable, order, level_begin);
+      acceptance_levels(dense, movable, order, level_begin, level);
       parallel_levels(level_begin, options.threads, kMinVerticesPerLevelRange,
                       [&](std::size_t begin, std::size_t end, unsigned worker) {
                         for (std::size_t k = begin; k < end; ++k) decide(order[k], scratch_by_worker[worker]);
