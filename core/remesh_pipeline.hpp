@@ -54,6 +54,7 @@ RemeshResult run_remesh_pipeline(const TriangleSoup& input, const InputSurface& 
   ConvertOptions conversion;
   conversion.subdivide.threads = options.threads;
   conversion.high_valence.alpha = options.alpha;
+  conversion.high_valence.rigidity = options.rigidity;
   result.subdivided = Phases::convert_to_567(mesh, conversion, finish).subdivide.ran;
   if (!result.stop_reason.empty()) return done();
 

@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <array>
-#include <map>
 #include <stdexcept>
 
-#include "core/numeric/flattened_star.hpp"
+#include "core/phases/pivot_plan.hpp"
 
 namespace mesh567::reference {
 namespace {
@@ -63,31 +62,6 @@ std::vector<VertexHandle> split(Mesh& mesh, VertexHandle p, const std::vector<Ve
   return next;
 }
 
-// Relaxes the new vertices in the pivot's flattened star and lifts them onto the star's triangles
-// (ALGORITHM.md §3.4): `ring` is the pivot's ring before its first split, r_0 its smallest index.
-void relax(Mesh& mesh, VertexHandle pivot, const std::vector<VertexHandle>& ring,
-           const std::vector<VertexHandle>& moving, const HighValenceOptions& options) {
-  const int iterations = std::max(options.relaxation_iterations, static_cast<int>((moving.size() + 1) / 2));
-  std::map<VertexHandle, numeric::StarVertex> role;
-  for (std::size_t j = 0; j < ring.size(); ++j) role[ring[j]] = {numeric::StarVertex::Kind::ring, j};
-  for (std::size_t i = 0; i < moving.size(); ++i) role[moving[i]] = {numeric::StarVertex::Kind::added, i};
-  role[pivot] = {numeric::StarVertex::Kind::pivot, 0};
-  std::vector<std::vector<numeric::StarVertex>> neighbours;
-  for (const VertexHandle u : moving) {
-    std::vector<VertexHandle> n;
-    for (const VertexHandle w : mesh.vv_range(u)) n.push_back(w);
-    std::sort(n.begin(), n.end());
-    std::vector<numeric::StarVertex> roles;
-    for (const VertexHandle w : n) roles.push_back(role.at(w));
-    neighbours.push_back(std::move(roles));
-  }
-  std::vector<Vec3> ring_positions;
-  for (const VertexHandle r : ring) ring_positions.push_back(to_vec3(mesh.point(r)));
-  const std::vector<Vec3> relaxed =
-      numeric::relax_on_star(neighbours, to_vec3(mesh.point(pivot)), ring_positions, options.alpha, iterations);
-  for (std::size_t i = 0; i < moving.size(); ++i) mesh.set_point(moving[i], to_point(relaxed[i]));
-}
-
 }  // namespace
 
 HighValenceResult remove_high_valence(Mesh& mesh, const HighValenceOptions& options) {
@@ -98,20 +72,24 @@ HighValenceResult remove_high_valence(Mesh& mesh, const HighValenceOptions& opti
     const VertexHandle p(static_cast<int>(i));
     const auto h = static_cast<int>(mesh.valence(p));
     if (h <= 7) continue;
-    PivotSplit record{index(p), h, {}};
-    const std::vector<VertexHandle> original_ring = oriented_ring(mesh, p);
-    std::vector<VertexHandle> ring = original_ring;
-    std::vector<VertexHandle> added;
-    std::size_t start = 0;  // the first arc starts at the ring's smallest index
+    std::vector<VertexHandle> ring = oriented_ring(mesh, p);
+    std::vector<VertexIndex> ring_indices;
+    std::vector<Vec3> ring_positions;
+    for (const VertexHandle r : ring) {
+      ring_indices.push_back(index(r));
+      ring_positions.push_back(to_vec3(mesh.point(r)));
+    }
+    const PivotPlan plan = plan_pivot(index(p), to_vec3(mesh.point(p)), ring_indices, ring_positions, options);
+    PivotSplit record{index(p), h, {}, plan.arc_start};
+    std::size_t start = plan.arc_start;
     while (ring.size() > 7) {
       VertexHandle u;
       ring = split(mesh, p, ring, start, u);
-      added.push_back(u);
+      mesh.set_point(u, to_point(plan.new_positions[record.new_vertices.size()]));
       record.new_vertices.push_back(index(u));
       start = ring.size() - 3;  // the next arc: [b', b, u, f, f', f''] around the last new vertex
     }
-    relax(mesh, p, original_ring, added, options);
-    result.vertices_added += added.size();
+    result.vertices_added += record.new_vertices.size();
     result.pivots.push_back(std::move(record));
   }
   for (const auto f : mesh.faces()) {

@@ -9,35 +9,9 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
 
-struct Sector {
-  std::size_t index = 0;
-  double ring_j = 0.0;
-  double ring_next = 0.0;
-  //! The smallest barycentric coordinate: >= 0 exactly when the sector holds the point.
-  double least() const { return std::min({ring_j, ring_next, (1.0 - ring_j) - ring_next}); }
-};
-
 Sector in_sector(std::size_t j, const Vec2& u, const Vec2& a, const Vec2& b) {
   const double d = a.x * b.y - a.y * b.x;
   return {j, (u.x * b.y - u.y * b.x) / d, (a.x * u.y - a.y * u.x) / d};
-}
-
-//! The first sector holding u, else (only through rounding, or outside a non-convex ring) the one it is
-//! least outside of, the earlier on a tie.
-Sector locate(const Vec2& u, std::span<const Vec2> plane) {
-  const std::size_t n = plane.size();
-  Sector best = in_sector(0, u, plane[0], plane[1 % n]);
-  for (std::size_t j = 1; j < n && best.least() < 0.0; ++j) {
-    const Sector s = in_sector(j, u, plane[j], plane[(j + 1) % n]);
-    if (s.least() > best.least()) best = s;
-  }
-  return best;
-}
-
-Vec3 lift(const Sector& s, const Vec3& pivot, std::span<const Vec3> ring) {
-  const Vec3& a = ring[s.index];
-  const Vec3& b = ring[(s.index + 1) % ring.size()];
-  return (pivot + s.ring_j * (a - pivot)) + s.ring_next * (b - pivot);
 }
 
 }  // namespace
@@ -95,24 +69,43 @@ std::vector<Vec2> relax_in_plane(const std::vector<std::vector<StarVertex>>& nei
   return current;
 }
 
-std::vector<Vec3> relax_on_star(const std::vector<std::vector<StarVertex>>& neighbours, const Vec3& pivot,
-                                std::span<const Vec3> ring, double alpha, int iterations) {
-  const auto attempt = [&](std::span<const Vec2> plane, bool must_hold) -> std::optional<std::vector<Vec3>> {
-    const std::vector<Vec2> relaxed = relax_in_plane(neighbours, plane, alpha, iterations);
-    std::vector<Vec3> lifted;
-    lifted.reserve(relaxed.size());
-    for (const Vec2& u : relaxed) {
+double Sector::least() const { return std::min({ring_j, ring_next, (1.0 - ring_j) - ring_next}); }
+
+FlattenedStar::FlattenedStar(const Vec3& pivot, std::span<const Vec3> ring)
+    : pivot_(pivot), ring_(ring), unfolded_(unfolded_ring(pivot, ring)), regular_(regular_ring(ring.size())) {}
+
+Sector FlattenedStar::locate(const Vec2& u, std::span<const Vec2> plane) {
+  const std::size_t n = plane.size();
+  Sector best = in_sector(0, u, plane[0], plane[1 % n]);
+  for (std::size_t j = 1; j < n && best.least() < 0.0; ++j) {
+    const Sector s = in_sector(j, u, plane[j], plane[(j + 1) % n]);
+    if (s.least() > best.least()) best = s;
+  }
+  return best;
+}
+
+Vec3 FlattenedStar::lift(const Sector& s) const {
+  const Vec3& a = ring_[s.index];
+  const Vec3& b = ring_[(s.index + 1) % ring_.size()];
+  return (pivot_ + s.ring_j * (a - pivot_)) + s.ring_next * (b - pivot_);
+}
+
+FlattenedStar::Relaxed FlattenedStar::relax(const std::vector<std::vector<StarVertex>>& neighbours, double alpha,
+                                            int iterations) const {
+  const auto attempt = [&](std::span<const Vec2> plane, bool must_hold) -> std::optional<Relaxed> {
+    Relaxed out{plane, relax_in_plane(neighbours, plane, alpha, iterations), {}};
+    out.positions.reserve(out.in_plane.size());
+    for (const Vec2& u : out.in_plane) {
       const Sector s = locate(u, plane);
       if (must_hold && s.least() < 0.0) return std::nullopt;
-      lifted.push_back(lift(s, pivot, ring));
+      out.positions.push_back(lift(s));
     }
-    return lifted;
+    return out;
   };
-  const std::vector<Vec2> unfolded = unfolded_ring(pivot, ring);
-  if (!unfolded.empty()) {
-    if (std::optional<std::vector<Vec3>> lifted = attempt(unfolded, true)) return *std::move(lifted);
+  if (!unfolded_.empty()) {
+    if (std::optional<Relaxed> relaxed = attempt(unfolded_, true)) return *std::move(relaxed);
   }
-  return *attempt(regular_ring(ring.size()), false);
+  return *attempt(regular_, false);
 }
 
 }  // namespace mesh567::numeric

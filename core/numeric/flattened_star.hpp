@@ -23,6 +23,7 @@ struct StarVertex {
   enum class Kind { pivot, ring, added };
   Kind kind = Kind::pivot;
   std::size_t index = 0;
+  friend bool operator==(const StarVertex&, const StarVertex&) = default;
 };
 
 //! The star unfolded around the pivot: ring vertex j at its true distance from the pivot, the corner
@@ -38,9 +39,44 @@ std::vector<Vec2> regular_ring(std::size_t ring_size);
 std::vector<Vec2> relax_in_plane(const std::vector<std::vector<StarVertex>>& neighbours, std::span<const Vec2> ring_plane,
                                  double alpha, int iterations);
 
-//! The new vertices' positions on the star (pivot, ring[j], ring[j + 1 mod L]): relaxed in the unfolded
-//! ring, or in the regular one when the star does not unfold or a relaxed point falls outside it.
-std::vector<Vec3> relax_on_star(const std::vector<std::vector<StarVertex>>& neighbours, const Vec3& pivot,
-                                std::span<const Vec3> ring, double alpha, int iterations);
+//! A point of the plane in sector j (the triangle O, R_j, R_{j+1}) by its barycentric coordinates on R_j
+//! and R_{j+1}.
+struct Sector {
+  std::size_t index = 0;
+  double ring_j = 0.0;
+  double ring_next = 0.0;
+  //! The smallest barycentric coordinate: >= 0 exactly when the sector holds the point.
+  double least() const;
+};
+
+//! The pivot's star (pivot, ring read from its smallest index) and the two planes it may be relaxed in.
+class FlattenedStar {
+ public:
+  FlattenedStar(const Vec3& pivot, std::span<const Vec3> ring);
+
+  //! The new vertices relaxed in one plane and lifted onto the star.
+  struct Relaxed {
+    std::span<const Vec2> plane;  //!< the ring's plane points used (the unfolded or the regular ring)
+    std::vector<Vec2> in_plane;
+    std::vector<Vec3> positions;
+  };
+  //! Relaxed in the unfolded ring, or in the regular one when the star does not unfold or a relaxed point
+  //! falls outside it.
+  Relaxed relax(const std::vector<std::vector<StarVertex>>& neighbours, double alpha, int iterations) const;
+
+  //! The first sector of `plane` holding u, else the one u is least outside of, the earlier on a tie.
+  static Sector locate(const Vec2& u, std::span<const Vec2> plane);
+
+  const Vec3& pivot() const { return pivot_; }
+  std::span<const Vec3> ring() const { return ring_; }
+
+ private:
+  Vec3 lift(const Sector& s) const;
+
+  Vec3 pivot_;
+  std::span<const Vec3> ring_;
+  std::vector<Vec2> unfolded_;
+  std::vector<Vec2> regular_;
+};
 
 }  // namespace mesh567::numeric

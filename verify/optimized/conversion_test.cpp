@@ -14,6 +14,7 @@
 #include "verify/optimized/differential.hpp"
 #include "verify/optimized/real_meshes.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
+#include "verify/support/fanned_box.hpp"
 #include "verify/support/stress_meshes.hpp"
 #include "verify/support/mesh_invariants.hpp"
 
@@ -68,7 +69,7 @@ std::string compare_conversion(const TriangleSoup& input, bool force_subdivision
   for (std::size_t i = 0; i < opt_high.pivots.size(); ++i) {
     const PivotSplit& o = opt_high.pivots[i];
     const reference::PivotSplit& r = ref_high.pivots[i];
-    if (o.pivot != r.pivot || o.input_valence != r.input_valence ||
+    if (o.pivot != r.pivot || o.input_valence != r.input_valence || o.arc_start != r.arc_start ||
         !std::equal(o.new_vertices.begin(), o.new_vertices.end(), r.new_vertices.begin(), r.new_vertices.end())) {
       return "high valence: pivot " + std::to_string(i) + " differs";
     }
@@ -116,6 +117,11 @@ RC_GTEST_PROP(OptimizedConversion, PhasesMatchReferenceOnClosedMeshesOfAnyGenus,
 RC_GTEST_PROP(OptimizedConversion, PhasesMatchReferenceOnStressMeshes, ()) {
   const TriangleSoup input = *rc::gen::resize(verify::property_size(30), verify::stress_mesh());
   RC_ASSERT(compare_conversion(input, *rc::gen::arbitrary<bool>()) == "");
+}
+
+// Pivots inside creases, where the arc start moves (ALGORITHM.md §3.5).
+RC_GTEST_PROP(OptimizedConversion, PhasesMatchReferenceOnCreaseFans, ()) {
+  RC_ASSERT(compare_conversion(*verify::fanned_box(), true) == "");
 }
 
 RC_GTEST_PROP(OptimizedConversion, ConvertMatchesReferenceOnAnyMesh, ()) {

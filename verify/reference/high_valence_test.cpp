@@ -15,6 +15,8 @@
 #include "reference/low_valence.hpp"
 #include "reference/subdivide.hpp"
 #include "verify/support/closed_mesh_generators.hpp"
+#include "verify/support/fanned_box.hpp"
+#include "verify/support/inverted_faces.hpp"
 #include "verify/support/mesh_invariants.hpp"
 #include "verify/support/surface_distance.hpp"
 
@@ -249,6 +251,73 @@ TEST(HighValence, RelaxationRunsAtLeastHalfTheNewVertexCount) {
   EXPECT_EQ(with(smallest), by_default);
   EXPECT_EQ(with(smallest - 1), by_default);
   EXPECT_NE(with(largest + 1), by_default);
+}
+
+Phase3 run_at_rigidity(const TriangleSoup& input, double rigidity) {
+  return verify::run_phase(input, [&](Mesh& mesh) { return remove_high_valence(mesh, {.rigidity = rigidity}); });
+}
+
+// ALGORITHM.md §3.5's candidates: (c * L) / C for c < C = min(L, 32).
+bool is_candidate(const PivotSplit& s) {
+  const auto size = static_cast<std::size_t>(s.input_valence);
+  const std::size_t count = std::min<std::size_t>(size, 32);
+  for (std::size_t c = 0; c < count; ++c) {
+    if ((c * size) / count == s.arc_start) return true;
+  }
+  return false;
+}
+
+// A pivot inside a crease with a fan of thin triangles on one side (turbine's fans): with the arcs
+// starting at the ring's smallest index, faces of the pivot's star fold over it (the premise, seen with
+// the choice switched off by a rigidity no dot product is below); with the arc start of §3.5 the top fan's
+// apex P moves its arc start and no inverted face is left at P or its new vertices. (The bottom fan's apex,
+// whose star low-valence removal changed, keeps one fold at every candidate.)
+TEST(HighValence, ArcStartUnfoldsACreaseFan) {
+  const std::vector<double> xs{0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
+  const TriangleSoup input = prepared(verify::fanned_box(xs, 0.3));
+  const auto apex = static_cast<VertexIndex>(2 * xs.size() + 1);  // fanned_box's P: after the back edges and (0, 0, 1)
+  ASSERT_EQ(input.positions[apex], (Vec3{0.3, 0.0, 1.0}));
+  const Phase3 fixed_start = run_at_rigidity(input, -1.0);
+  for (const PivotSplit& s : fixed_start.result.pivots) EXPECT_EQ(s.arc_start, 0u);
+  const std::size_t folded = verify::inverted_faces_by_brute_force(fixed_start.output, input);
+  EXPECT_GE(folded, 3u);
+
+  const Phase3 r = run(input);
+  EXPECT_EQ(violation(input, r), "");
+  EXPECT_TRUE(is_567(r.output));
+  EXPECT_LT(verify::inverted_faces_by_brute_force(r.output, input), folded);
+  const auto at_apex = std::find_if(r.result.pivots.begin(), r.result.pivots.end(),
+                                    [&](const PivotSplit& s) { return s.pivot == apex; });
+  ASSERT_NE(at_apex, r.result.pivots.end());
+  EXPECT_NE(at_apex->arc_start, 0u);
+  std::set<VertexIndex> star(at_apex->new_vertices.begin(), at_apex->new_vertices.end());
+  star.insert(apex);
+  TriangleSoup around{r.output.positions, {}, {}};
+  for (const Triangle& t : r.output.triangles) {
+    if (std::any_of(t.begin(), t.end(), [&](VertexIndex v) { return star.count(v) != 0; })) around.triangles.push_back(t);
+  }
+  EXPECT_EQ(verify::inverted_faces_by_brute_force(around, input), 0u);
+}
+
+// The choice never leaves more inverted faces than the arcs at the smallest index would.
+RC_GTEST_PROP(HighValence, ArcStartNeverAddsInvertedFaces, ()) {
+  const TriangleSoup input = prepared(*verify::fanned_box());
+  const Phase3 r = run(input);
+  const Phase3 fixed_start = run_at_rigidity(input, -1.0);
+  RC_TAG(r.output == fixed_start.output ? "every arc at the smallest index" : "an arc start moved");
+  RC_ASSERT(violation(input, r) == "");
+  RC_ASSERT(is_567(r.output));
+  RC_ASSERT(verify::inverted_faces_by_brute_force(r.output, input) <=
+            verify::inverted_faces_by_brute_force(fixed_start.output, input));
+  for (const PivotSplit& s : r.result.pivots) RC_ASSERT(is_candidate(s));
+}
+
+// Only a pivot with two crease spokes chooses: a star whose sectors are all alike keeps s = 0, and so does
+// every pivot when no dot product can be below the rigidity.
+RC_GTEST_PROP(HighValence, ArcStartMovesOnlyAtCreases, ()) {
+  const TriangleSoup input = prepared(*rc::gen::resize(property_size(25), verify::any_mesh()));
+  for (const PivotSplit& s : run_at_rigidity(input, -1.0).result.pivots) RC_ASSERT(s.arc_start == 0u);
+  for (const PivotSplit& s : run(input).result.pivots) RC_ASSERT(is_candidate(s));
 }
 
 RC_GTEST_PROP(HighValence, TheoremOnPreparedMeshes, ()) {
