@@ -4,6 +4,7 @@
 #include <array>
 #include <limits>
 
+#include "core/numeric/face_geometry.hpp"
 #include "core/numeric/flattened_star.hpp"
 
 namespace mesh567 {
@@ -83,7 +84,9 @@ struct Fold {
   }
 };
 
-Fold fold_of(const SplitStar& star, const FlattenedStar& flat, const FlattenedStar::Relaxed& relaxed) {
+//! `sectors[j]`: the area vector n_j of the star's sector (p, r_j, r_{j+1}), the same for every candidate.
+Fold fold_of(const SplitStar& star, const FlattenedStar& flat, std::span<const Vec3> sectors,
+             const FlattenedStar::Relaxed& relaxed) {
   const std::span<const Vec3> ring = flat.ring();
   const auto in_plane = [&](const StarVertex& q) {
     return q.kind == StarVertex::Kind::pivot ? Vec2{}
@@ -102,11 +105,9 @@ Fold fold_of(const SplitStar& star, const FlattenedStar& flat, const FlattenedSt
     const Vec2 c = in_plane(f[2]);
     const Vec2 centroid{((a.x + b.x) + c.x) / 3.0, ((a.y + b.y) + c.y) / 3.0};
     const std::size_t j = FlattenedStar::locate(centroid, relaxed.plane).index;
-    const Vec3 sector_normal = cross(ring[j] - flat.pivot(), ring[(j + 1) % ring.size()] - flat.pivot());
-    const Vec3 p0 = in_space(f[0]);
-    const Vec3 face_normal = cross(in_space(f[1]) - p0, in_space(f[2]) - p0);
-    const double d = dot(face_normal, sector_normal);
-    const double scale = norm(face_normal) * norm(sector_normal);
+    const Vec3 face_normal = numeric::area_vector(in_space(f[0]), in_space(f[1]), in_space(f[2]));
+    const double d = dot(face_normal, sectors[j]);
+    const double scale = norm(face_normal) * norm(sectors[j]);
     if (!(d > 0.0)) ++fold.folding;
     fold.worst_cosine = std::min(fold.worst_cosine, scale > 0.0 ? d / scale : 0.0);
   }
@@ -117,15 +118,13 @@ Fold fold_of(const SplitStar& star, const FlattenedStar& flat, const FlattenedSt
 //! normals with dot < r): a crease vertex or a corner (§5.2), which enhancement does not move freely, so a
 //! face that folds at it stays folded.
 bool on_creases(const Vec3& pivot, std::span<const Vec3> ring, double rigidity) {
-  const auto unit_normal = [&](std::size_t j) {
-    const Vec3 n = cross(ring[j] - pivot, ring[(j + 1) % ring.size()] - pivot);
-    const double length = norm(n);
-    return length > 0.0 ? n / length : Vec3{};
+  const auto sector_normal = [&](std::size_t j) {
+    return numeric::unit_normal(pivot, ring[j], ring[(j + 1) % ring.size()]);
   };
   std::size_t creases = 0;
-  Vec3 before = unit_normal(ring.size() - 1);
+  Vec3 before = sector_normal(ring.size() - 1);
   for (std::size_t j = 0; j < ring.size(); ++j) {
-    const Vec3 after = unit_normal(j);
+    const Vec3 after = sector_normal(j);
     if (dot(before, after) < rigidity) ++creases;
     before = after;
   }
@@ -140,6 +139,14 @@ PivotPlan plan_pivot(VertexIndex pivot_index, const Vec3& pivot, std::span<const
   const std::size_t added = (size - 2) / 3 - 1;
   const int iterations = std::max(options.relaxation_iterations, static_cast<int>((added + 1) / 2));
   const FlattenedStar flat(pivot, ring);
+  // Only a crease pivot chooses (§3.5 step 5); every other one keeps s = 0 without scoring it.
+  const bool may_choose = on_creases(pivot, ring, options.rigidity);
+  std::vector<Vec3> sectors;
+  if (may_choose) {
+    for (std::size_t j = 0; j < size; ++j) {
+      sectors.push_back(numeric::area_vector(pivot, ring[j], ring[(j + 1) % size]));
+    }
+  }
   const std::size_t candidates = std::min<std::size_t>(size, 32);
   PivotPlan best;
   Fold best_fold;
@@ -148,12 +155,13 @@ PivotPlan plan_pivot(VertexIndex pivot_index, const Vec3& pivot, std::span<const
     SplitStar star = split_star(size, start);
     collect_neighbours(star, added, pivot_index, ring_indices);
     FlattenedStar::Relaxed relaxed = flat.relax(star.neighbours, options.alpha, iterations);
-    const Fold fold = fold_of(star, flat, relaxed);
+    if (!may_choose) return {start, std::move(relaxed.positions)};
+    const Fold fold = fold_of(star, flat, sectors, relaxed);
     if (c == 0 || fold.better_than(best_fold)) {
       best = {start, std::move(relaxed.positions)};
       best_fold = fold;
     }
-    if (c == 0 && (best_fold.folding == 0 || !on_creases(pivot, ring, options.rigidity))) break;
+    if (c == 0 && best_fold.folding == 0) break;
   }
   return best;
 }
